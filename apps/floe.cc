@@ -1,0 +1,234 @@
+// The floe command: one entry point for every job (run, lab, info, ...).
+#include "simulation/input_error.h"
+#include "simulation/json.h"
+#include "simulation/parameters.h"
+#include "simulation/simulation.h"
+
+#include <omp.h>
+
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace floe::simulation;
+
+namespace
+{
+  const char *usage = R"(floe — bonded DEM-SPH sea ice against offshore structures
+
+usage: floe <command> [options]
+
+commands:
+  run CASE.prm              run the case (today: its virtual lab test) and report
+  lab uniaxial CASE.prm     uniaxial compression test (paper §3.2): E_c, nu, sigma_c
+  lab bending CASE.prm      three-point bending test (paper §3.3): E_b, sigma_b
+  info CASE.prm             effects, particle and bond counts, critical time step,
+                            steps and an estimated wall time, without running
+  --print-parameters        every parameter with its documentation and unit
+  --help                    this text
+
+options:
+  --set Section/Entry=value override one parameter of the case (repeatable),
+                            e.g. --set "Bonds/Normal strength=0.5e6"
+  --threads N               OpenMP threads (overrides Scene/Threads)
+  --json                    print the numbers as one JSON object on stdout
+                            (human-readable text then goes to stderr)
+
+Output goes to the case's Output/Directory: series.h5 (time series, bond
+breaks, results), particles.pvd + particles_*.vtu (ParaView), curve.csv.
+Plot it with: python3 tools/plot_lab.py <output directory>
+)";
+
+  struct Options
+  {
+    std::string command, sub, file;
+    std::vector<std::pair<std::string, std::string>> overrides;
+    bool json = false;
+    int  threads = -1;
+  };
+
+  Options parse(int argc, char **argv)
+  {
+    Options o;
+    std::vector<std::string> positional;
+    for (int k = 1; k < argc; ++k)
+      {
+        const std::string a = argv[k];
+        if (a == "--json")
+          o.json = true;
+        else if (a == "--set" || a == "--threads")
+          {
+            if (k + 1 >= argc)
+              throw std::invalid_argument(a + " needs a value");
+            const std::string v = argv[++k];
+            if (a == "--threads")
+              o.threads = std::stoi(v);
+            else
+              {
+                const auto eq = v.find('=');
+                if (eq == std::string::npos)
+                  throw std::invalid_argument("--set expects Section/Entry=value, got '" + v + "'");
+                o.overrides.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+              }
+          }
+        else if (a.size() > 1 && a[0] == '-' && a != "--help" && a != "-h" &&
+                 a != "--print-parameters")
+          throw std::invalid_argument("unknown option '" + a + "' (floe --help)");
+        else
+          positional.push_back(a);
+      }
+    if (positional.empty())
+      return o;
+    o.command = positional[0];
+    if (o.command == "lab")
+      {
+        if (positional.size() != 3)
+          throw std::invalid_argument("usage: floe lab uniaxial|bending CASE.prm");
+        o.sub  = positional[1];
+        o.file = positional[2];
+      }
+    else if (o.command == "run" || o.command == "info")
+      {
+        if (positional.size() != 2)
+          throw std::invalid_argument("usage: floe " + o.command + " CASE.prm");
+        o.file = positional[1];
+      }
+    return o;
+  }
+
+  JsonObject result_json(const LabResult &r, const Simulation &sim, double wall)
+  {
+    JsonObject j;
+    if (r.test == LabTest::uniaxial_compression)
+      j.add("test", "uniaxial compression")
+        .add("compressive_modulus_Pa", r.compressive_modulus)
+        .add("poissons_ratio", r.poissons_ratio)
+        .add("compressive_strength_Pa", r.compressive_strength);
+    else
+      j.add("test", "three-point bending")
+        .add("flexural_modulus_Pa", r.flexural_modulus)
+        .add("flexural_strength_Pa", r.flexural_strength);
+    j.add("peak_load_N", r.peak_load)
+      .add("displacement_at_peak_m", r.displacement_at_peak)
+      .add("strain_at_peak", r.strain_at_peak)
+      .add("fit_r2", r.fit_r2)
+      .add("particles", double(sim.report().n_particles))
+      .add("bonds", double(sim.report().n_bonds))
+      .add("broken_bonds", double(sim.bonds().n_bonds() - sim.bonds().n_intact()))
+      .add("steps", double(sim.step_number()))
+      .add("time_step_s", sim.report().time_step)
+      .add("critical_time_step_s", sim.report().critical.critical)
+      .add("wall_time_s", wall)
+      .add("particle_steps_per_s", sim.report().n_particles * double(sim.step_number()) / wall);
+    return j;
+  }
+
+  void print_result(std::ostream &o, const LabResult &r, double wall, const Simulation &sim)
+  {
+    o << std::setprecision(4);
+    if (r.test == LabTest::uniaxial_compression)
+      o << "uniaxial compression result\n"
+        << "  compressive modulus E_c  = " << r.compressive_modulus / 1e6 << " MPa (eq 11, fit r2 "
+        << r.fit_r2 << ")\n"
+        << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
+        << "  compressive strength     = " << r.compressive_strength / 1e6 << " MPa at strain "
+        << r.strain_at_peak << "\n";
+    else
+      o << "three-point bending result\n"
+        << "  flexural modulus E_b     = " << r.flexural_modulus / 1e6 << " MPa (eq 19, fit r2 "
+        << r.fit_r2 << ")\n"
+        << "  flexural strength        = " << r.flexural_strength / 1e6 << " MPa at deflection "
+        << r.displacement_at_peak * 1e3 << " mm\n";
+    o << "  peak load " << r.peak_load / 1e3 << " kN; " << sim.step_number() << " steps in "
+      << wall << " s (" << sim.report().n_particles * double(sim.step_number()) / wall / 1e6
+      << " M particle-steps/s)\n";
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  try
+    {
+      const Options o = parse(argc, argv);
+      for (int k = 1; k < argc; ++k)
+        {
+          if (!std::strcmp(argv[k], "--help") || !std::strcmp(argv[k], "-h"))
+            {
+              std::cout << usage;
+              return 0;
+            }
+          if (!std::strcmp(argv[k], "--print-parameters"))
+            {
+              print_parameters(std::cout);
+              return 0;
+            }
+        }
+      if (o.command.empty() || o.command == "help")
+        {
+          std::cout << usage;
+          return o.command.empty() ? 1 : 0;
+        }
+      if (o.command != "run" && o.command != "lab" && o.command != "info")
+        throw std::invalid_argument("unknown command '" + o.command + "' (floe --help)");
+
+      std::ostream &info = o.json ? std::cerr : std::cout;
+      CaseParameters c = read_case(o.file, o.overrides);
+      if (o.threads >= 0)
+        c.threads = unsigned(o.threads);
+      if (o.command == "lab")
+        {
+          const LabTest want = o.sub == "uniaxial" ? LabTest::uniaxial_compression
+                               : o.sub == "bending" ? LabTest::three_point_bending
+                                                    : throw std::invalid_argument(
+                                                        "floe lab: the test is 'uniaxial' or 'bending', not '" + o.sub + "'");
+          if (c.test != want)
+            throw InputError(o.file, "Scene/Test",
+                             "this case describes a different test; run it with floe lab " +
+                               std::string(c.test == LabTest::uniaxial_compression ? "uniaxial" : "bending") +
+                               " or floe run");
+        }
+
+      Simulation sim(c, info);
+      sim.setup();
+      sim.print_report(info);
+      if (o.command == "info")
+        {
+          const double per_step = sim.time_steps(20);
+          const double estimate = per_step * sim.report().steps_bound;
+          info << "  measured cost: " << per_step * 1e3 << " ms per step; estimated wall time <= "
+               << estimate << " s\n";
+          if (o.json)
+            std::cout << JsonObject()
+                           .add("effects", sim.report().effects)
+                           .add("particles", double(sim.report().n_particles))
+                           .add("bonds", double(sim.report().n_bonds))
+                           .add("critical_time_step_s", sim.report().critical.critical)
+                           .add("time_step_s", sim.report().time_step)
+                           .add("steps_bound", double(sim.report().steps_bound))
+                           .add("seconds_per_step", per_step)
+                           .add("estimated_wall_time_s", estimate)
+                           .str()
+                      << std::endl;
+          return 0;
+        }
+      const auto   t0   = std::chrono::steady_clock::now();
+      const LabResult r = sim.run();
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      print_result(info, r, wall, sim);
+      if (o.json)
+        std::cout << result_json(r, sim, wall).str() << std::endl;
+      return 0;
+    }
+  catch (const InputError &e)
+    {
+      std::cerr << "floe: input error: " << e.what() << std::endl;
+      return 2;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "floe: error: " << e.what() << std::endl;
+      return 1;
+    }
+}

@@ -1,0 +1,260 @@
+#include "particles/bond_list.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace floe::particles
+{
+  namespace
+  {
+    constexpr double pi = 3.14159265358979323846;
+
+    /// Keep a vector in the plane normal to n with its length: the rigid
+    /// rotation of the bond frame between two steps (Potyondy-Cundall).
+    inline void rotate_into_plane(Vec3 &v, const Vec3 &n)
+    {
+      const double vn = v.dot(n);
+      if (vn == 0.0)
+        return;
+      const double len2 = v.squaredNorm();
+      v -= vn * n;
+      const double new2 = v.squaredNorm();
+      if (new2 > 0.0)
+        v *= std::sqrt(len2 / new2);
+    }
+  } // namespace
+
+  std::uint32_t BondList::add(const ParticleStorage &p, std::uint32_t i,
+                              std::uint32_t j, const BondParameters &par)
+  {
+    if (i > j)
+      std::swap(i, j);
+    const double ri = p.radius[i], rj = p.radius[j];
+    const double R  = par.radius_coefficient * std::min(ri, rj);
+    const double A  = pi * R * R;
+    const double I  = pi * R * R * R * R / 4.0;
+    const double J  = 2.0 * I;
+    // eq 15: p_n = b_c A / L with L = r_i + r_j  (= (pi r/2) p_r^2 b_c)
+    const double kn = par.bond_modulus * A / (ri + rj);
+    const double ks = par.stiffness_ratio * kn; // eq 16
+    i_.push_back(i);
+    j_.push_back(j);
+    intact_.push_back(1);
+    kn_.push_back(kn);
+    ks_.push_back(ks);
+    kb_.push_back(kn / A * I);
+    kt_.push_back(ks / A * J);
+    area_.push_back(A);
+    radius_.push_back(R);
+    bend_inertia_.push_back(I);
+    polar_inertia_.push_back(J);
+    bn_.push_back(par.normal_strength);
+    bs_.push_back(par.shear_strength);
+    tan_phi_.push_back(std::tan(par.friction_angle));
+    mohr_coulomb_.push_back(par.criterion == BondFailureCriterion::mohr_coulomb);
+    fn_.push_back(0.0);
+    mt_.push_back(0.0);
+    fs_.push_back(Vec3::Zero());
+    mb_.push_back(Vec3::Zero());
+    force_i_.push_back(Vec3::Zero());
+    torque_i_.push_back(Vec3::Zero());
+    torque_j_.push_back(Vec3::Zero());
+    return std::uint32_t(i_.size() - 1);
+  }
+
+  void BondList::finalize(std::size_t n_particles)
+  {
+    incident_start_.assign(n_particles + 1, 0);
+    for (std::size_t b = 0; b < n_bonds(); ++b)
+      {
+        ++incident_start_[i_[b] + 1];
+        ++incident_start_[j_[b] + 1];
+      }
+    for (std::size_t i = 0; i < n_particles; ++i)
+      incident_start_[i + 1] += incident_start_[i];
+    incident_.resize(incident_start_[n_particles]);
+    std::vector<std::uint32_t> fill(incident_start_.begin(), incident_start_.end() - 1);
+    for (std::size_t b = 0; b < n_bonds(); ++b)
+      {
+        incident_[fill[i_[b]]++] = std::uint32_t(b);
+        incident_[fill[j_[b]]++] = std::uint32_t(b);
+      }
+  }
+
+  double BondList::max_normal_stiffness() const
+  {
+    double k = 0.0;
+    for (double v : kn_)
+      k = std::max(k, v);
+    return k;
+  }
+
+  double BondList::sigma(std::size_t b) const
+  {
+    return fn_[b] / area_[b] + mb_[b].norm() * radius_[b] / bend_inertia_[b];
+  }
+
+  double BondList::tau(std::size_t b) const
+  {
+    return fs_[b].norm() / area_[b] +
+           std::abs(mt_[b]) * radius_[b] / polar_inertia_[b];
+  }
+
+  double BondList::strain_energy(std::size_t b) const
+  {
+    return 0.5 * (fn_[b] * fn_[b] / kn_[b] + fs_[b].squaredNorm() / ks_[b] +
+                  mt_[b] * mt_[b] / kt_[b] + mb_[b].squaredNorm() / kb_[b]);
+  }
+
+  double BondList::total_strain_energy() const
+  {
+    double e = 0.0;
+    for (std::size_t b = 0; b < n_bonds(); ++b)
+      if (intact_[b])
+        e += strain_energy(b);
+    return e;
+  }
+
+  bool BondList::fails(std::size_t b, double sig, double ta,
+                       BreakMode &mode) const
+  {
+    // Compression alone never breaks a bond: sig <= 0 cannot exceed b_n > 0.
+    const double tension_ratio = sig / bn_[b];
+    double shear_limit = bs_[b];
+    if (mohr_coulomb_[b] && fn_[b] < 0.0)
+      shear_limit += (-fn_[b] / area_[b]) * tan_phi_[b];
+    const double shear_ratio = ta / shear_limit;
+    if (tension_ratio <= 1.0 && shear_ratio <= 1.0)
+      return false;
+    mode = tension_ratio >= shear_ratio ? BreakMode::tension : BreakMode::shear;
+    return true;
+  }
+
+  void BondList::compute(ParticleStorage &p, double dt, double t,
+                         double *energy)
+  {
+    const std::size_t nb = n_bonds();
+    double            e  = 0.0;
+    const std::size_t events_before = events_.size();
+
+#pragma omp parallel for schedule(static) reduction(+ : e)
+    for (std::size_t b = 0; b < nb; ++b)
+      {
+        if (!intact_[b])
+          continue;
+        const std::uint32_t i = i_[b], j = j_[b];
+        const Vec3   d   = p.position[j] - p.position[i];
+        const double len = d.norm();
+        const Vec3   n   = d / len;
+        // Lever arms to the bond centre, split in the ratio of the radii.
+        const double li = len * p.radius[i] / (p.radius[i] + p.radius[j]);
+        const double lj = len - li;
+        const Vec3 v_rel = (p.velocity[j] - lj * p.angular_velocity[j].cross(n)) -
+                           (p.velocity[i] + li * p.angular_velocity[i].cross(n));
+        const double dun = v_rel.dot(n) * dt;
+        const Vec3   dus = (v_rel - v_rel.dot(n) * n) * dt;
+        const Vec3   dth = (p.angular_velocity[j] - p.angular_velocity[i]) * dt;
+        const double dth_n = dth.dot(n);
+        const Vec3   dth_s = dth - dth_n * n;
+
+        rotate_into_plane(fs_[b], n);
+        rotate_into_plane(mb_[b], n);
+        fn_[b] += kn_[b] * dun;   // eq 13, tension positive
+        fs_[b] += ks_[b] * dus;   // eq 14, force on i
+        mt_[b] += kt_[b] * dth_n; // twisting moment on i
+        mb_[b] += kb_[b] * dth_s; // bending moment on i
+
+        const double sig = fn_[b] / area_[b] +
+                           mb_[b].norm() * radius_[b] / bend_inertia_[b];
+        const double ta  = fs_[b].norm() / area_[b] +
+                           std::abs(mt_[b]) * radius_[b] / polar_inertia_[b];
+        BreakMode mode;
+        if (fails(b, sig, ta, mode))
+          {
+            const double released = strain_energy(b);
+            intact_[b]            = 0;
+            force_i_[b].setZero();
+            torque_i_[b].setZero();
+            torque_j_[b].setZero();
+            BreakEvent ev{t, std::uint32_t(b), i, j,
+                          p.position[i] + li * n, mode, sig, ta};
+#pragma omp critical(floe_bond_events)
+            {
+              events_.push_back(ev);
+              released_energy_ += released;
+            }
+            continue;
+          }
+        force_i_[b]  = fn_[b] * n + fs_[b];
+        const Vec3 tw = mt_[b] * n;
+        torque_i_[b] = li * n.cross(fs_[b]) + tw + mb_[b];
+        torque_j_[b] = lj * n.cross(fs_[b]) - tw - mb_[b];
+        if (energy)
+          e += strain_energy(b);
+      }
+
+    // Deterministic bookkeeping of this step's failures.
+    if (events_.size() != events_before)
+      {
+        std::sort(events_.begin() + events_before, events_.end(),
+                  [](const BreakEvent &a, const BreakEvent &c) { return a.bond < c.bond; });
+        for (std::size_t k = events_before; k < events_.size(); ++k)
+          {
+            ++n_broken_;
+            if (events_[k].mode == BreakMode::tension)
+              ++n_broken_tension_;
+            else
+              ++n_broken_shear_;
+          }
+      }
+
+    // Gather: each particle sums its own bonds in a fixed order.
+    const std::size_t np = p.n_particles();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < np; ++i)
+      {
+        Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
+        for (std::uint32_t k = incident_start_[i]; k < incident_start_[i + 1]; ++k)
+          {
+            const std::uint32_t b = incident_[k];
+            if (i_[b] == i)
+              {
+                f += force_i_[b];
+                tq += torque_i_[b];
+              }
+            else
+              {
+                f -= force_i_[b];
+                tq += torque_j_[b];
+              }
+          }
+        p.force[i] += f;
+        p.torque[i] += tq;
+      }
+    if (energy)
+      *energy = e;
+  }
+
+  void BondList::intact_count(std::vector<int> &count) const
+  {
+    count.assign(incident_start_.empty() ? 0 : incident_start_.size() - 1, 0);
+    for (std::size_t b = 0; b < n_bonds(); ++b)
+      if (intact_[b])
+        {
+          ++count[i_[b]];
+          ++count[j_[b]];
+        }
+  }
+
+  void BondList::max_stress_ratio(std::vector<double> &ratio) const
+  {
+    ratio.assign(incident_start_.empty() ? 0 : incident_start_.size() - 1, 0.0);
+    for (std::size_t b = 0; b < n_bonds(); ++b)
+      if (intact_[b])
+        {
+          const double s = std::max(sigma(b) / bn_[b], tau(b) / bs_[b]);
+          ratio[i_[b]] = std::max(ratio[i_[b]], s);
+          ratio[j_[b]] = std::max(ratio[j_[b]], s);
+        }
+  }
+} // namespace floe::particles

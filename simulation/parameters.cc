@@ -1,0 +1,342 @@
+#include "simulation/parameters.h"
+
+#include "simulation/input_error.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace floe::simulation
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::MultipleSelection;
+  using dealii::Patterns::Selection;
+
+  const std::vector<std::pair<std::string, std::string>> &known_effects()
+  {
+    static const std::vector<std::pair<std::string, std::string>> e = {
+      {"bonds", "parallel bonds between touching particles (paper eqs 13-16)"},
+      {"contact", "DES contact between unbonded particles (eq 10, Table 1)"},
+      {"gravity", "gravity acting on the DS mass (9.81 m/s^2, -z)"},
+      {"walls", "analytic rigid walls: loading plates, rollers, indenters (eq 9)"}};
+    return e;
+  }
+
+  void declare_parameters(ParameterHandler &prm)
+  {
+    std::string effect_names;
+    for (const auto &e : known_effects())
+      effect_names += (effect_names.empty() ? "" : "|") + e.first;
+
+    prm.enter_subsection("Scene");
+    prm.declare_entry("Effects", "bonds, contact, gravity, walls",
+                      MultipleSelection(effect_names),
+                      "The physics this scene switches on; nothing else is built or "
+                      "stepped. bonds: parallel bonds; contact: DES particle contact; "
+                      "gravity: -9.81 m/s^2 along z; walls: analytic loading walls.");
+    prm.declare_entry("Test", "uniaxial compression",
+                      Selection("uniaxial compression|three-point bending"),
+                      "The virtual lab test this case runs (paper §3.2, §3.3).");
+    prm.declare_entry("Threads", "0", Integer(0),
+                      "OpenMP threads (0: OMP_NUM_THREADS or all cores).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Specimen");
+    prm.declare_entry("Size", "0.2, 0.2, 0.5", List(Double(0), 3, 3),
+                      "Box filled with the HCP lattice, x, y, z (m). Uniaxial: a x a x l "
+                      "loaded along z. Bending: length (x) x width (y) x height (z).");
+    prm.declare_entry("Particle diameter", "0.02", Double(0),
+                      "DS particle diameter D (m).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Particles");
+    prm.declare_entry("DEM density", "900", Double(0),
+                      "Density of the DEM sphere rho_DEM (kg/m^3); paper §3.2: 900, "
+                      "800 with an SPH part.");
+    prm.declare_entry("SPH density", "0", Double(0),
+                      "Density of the SPH part of each DS particle rho_SPH (kg/m^3); "
+                      "m_SPH = rho_SPH pi D^3/6 joins the nodal mass. 0: DEM only.");
+    prm.declare_entry("Young's modulus", "1.2e9", Double(0),
+                      "Particle elastic modulus E of the DES law (Pa), eq 10.");
+    prm.declare_entry("Poisson's ratio", "0.3", Double(0, 0.4999),
+                      "Particle Poisson's ratio nu of the DES law, eq 10.");
+    prm.declare_entry("Normal stiffness coefficient", "0.01", Double(0),
+                      "N_k of eq 10 (Table 1: 0.01).");
+    prm.declare_entry("Tangential to normal stiffness ratio", "0.29", Double(0),
+                      "S_k/N_k = k_t/k_n (Table 1: 0.29).");
+    prm.declare_entry("Normal damping", "0.7", Double(0, 1),
+                      "C_n, fraction of critical damping of a contact (Table 1: 0.7).");
+    prm.declare_entry("Tangential damping", "0.4", Double(0, 1),
+                      "C_s, fraction of critical tangential damping (Table 1: 0.4).");
+    prm.declare_entry("Friction", "0.3", Double(0),
+                      "Interparticle (internal) friction coefficient mu_b (Table 1: 0.3).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Bonds");
+    prm.declare_entry("Bond modulus", "755e6", Double(0),
+                      "Cementation modulus b_c (Pa); p_n = (pi r/2) p_r^2 b_c, eq 15.");
+    prm.declare_entry("Stiffness ratio", "0.3", Double(0),
+                      "z = p_s/p_n, eq 16 (dimensionless).");
+    prm.declare_entry("Normal strength", "0.94e6", Double(0),
+                      "Tensile bond strength b_n (Pa).");
+    prm.declare_entry("Shear strength", "0.94e6", Double(0),
+                      "Shear bond strength b_s (Pa).");
+    prm.declare_entry("Radius coefficient", "1.0", Double(0),
+                      "Bond radius coefficient p_r: bond radius R = p_r r.");
+    prm.declare_entry("Failure criterion", "tension-shear",
+                      Selection("tension-shear|mohr-coulomb"),
+                      "tension-shear: break when sigma > b_n or tau > b_s. mohr-coulomb: "
+                      "the shear strength grows by sigma_c tan(phi) under compression.");
+    prm.declare_entry("Friction angle", "0", Double(0, 89),
+                      "Mohr-Coulomb friction angle phi (degrees).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Walls");
+    prm.declare_entry("Stiffness factor", "152.38", Double(0),
+                      "f_s of eq 9: wall stiffness = f_s k_n (paper: 152.38).");
+    prm.declare_entry("Friction", "0.014", Double(0),
+                      "Friction coefficient mu between particles and walls (lab: 0.014).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Loading");
+    prm.declare_entry("Speed", "0.01", Double(0),
+                      "Speed of the moving plate or indenter (m/s); paper: 10 mm/s.");
+    prm.declare_entry("Maximum displacement", "0.01", Double(0),
+                      "The run stops when the plate/indenter has moved this far (m).");
+    prm.declare_entry("Stop fraction", "0.5", Double(0, 1),
+                      "The run stops once bonds have broken and the load has fallen below "
+                      "this fraction of its peak (0: run to the maximum displacement).");
+    prm.declare_entry("Span", "1.0", Double(0),
+                      "Three-point bending: distance between the two supports (m).");
+    prm.declare_entry("Roller radius", "0.02", Double(0),
+                      "Three-point bending: radius of the support cylinders (m).");
+    prm.declare_entry("Indenter radius", "0.02", Double(0),
+                      "Three-point bending: radius of the loading cylinder (m).");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time");
+    prm.declare_entry("Time step", "0", Double(0),
+                      "Particle time step (s). 0: safety factor x the critical step. A "
+                      "value above the critical step is refused.");
+    prm.declare_entry("Safety factor", "0.5", Double(0, 1),
+                      "Fraction of the critical time step used when Time step = 0.");
+    prm.declare_entry("Skin", "0.1", Double(0, 2),
+                      "Verlet skin of the neighbour list as a fraction of D.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory", "output", dealii::Patterns::Anything(),
+                      "Folder for every output file (created if needed), relative to "
+                      "the current directory.");
+    prm.declare_entry("Series interval", "2e-4", Double(0),
+                      "Simulated time between rows of the HDF5 time series (s).");
+    prm.declare_entry("Snapshot interval", "0", Double(0),
+                      "Simulated time between ParaView particle snapshots (s); 0: only "
+                      "the first and the last.");
+    prm.declare_entry("Progress", "true", Bool(),
+                      "Print a progress line (simulated time, steps/s, ETA).");
+    prm.leave_subsection();
+  }
+
+  particles::DesContactLaw CaseParameters::particle_law() const
+  {
+    return particles::DesContactLaw(particle_contact);
+  }
+
+  particles::DesContactLaw CaseParameters::wall_law() const
+  {
+    particles::DesContactParameters w = particle_contact;
+    w.stiffness_scale = wall_stiffness_factor;
+    w.friction        = wall_friction;
+    return particles::DesContactLaw(w);
+  }
+
+  double CaseParameters::sph_mass() const
+  {
+    return sph_density * M_PI * diameter * diameter * diameter / 6.0;
+  }
+
+  namespace
+  {
+    std::string deal_message(const dealii::ExceptionBase &e)
+    {
+      std::ostringstream s;
+      e.print_info(s);
+      std::string m = s.str();
+      while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+        m.pop_back();
+      const auto start = m.find_first_not_of(" \n");
+      return start == std::string::npos ? m : m.substr(start);
+    }
+
+    void require(bool ok, const CaseParameters &c, const std::string &entry,
+                 const std::string &message)
+    {
+      if (!ok)
+        throw InputError(c.file, entry, message);
+    }
+  } // namespace
+
+  CaseParameters read_case(const std::string &file,
+                           const std::vector<std::pair<std::string, std::string>> &overrides)
+  {
+    ParameterHandler prm;
+    declare_parameters(prm);
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw InputError(file, "", "cannot open the case file; check the path");
+    }
+    try
+      {
+        prm.parse_input(file, "", false);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        throw InputError(file, "", deal_message(e) +
+                                     " (floe --print-parameters lists every entry)");
+      }
+    for (const auto &[path, value] : overrides)
+      {
+        const auto slash = path.rfind('/');
+        try
+          {
+            std::vector<std::string> sections;
+            if (slash != std::string::npos)
+              sections = dealii::Utilities::split_string_list(path.substr(0, slash), '/');
+            for (const auto &s : sections)
+              prm.enter_subsection(s);
+            prm.set(slash == std::string::npos ? path : path.substr(slash + 1), value);
+            for (std::size_t k = 0; k < sections.size(); ++k)
+              prm.leave_subsection();
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            throw InputError("--set", path, deal_message(e));
+          }
+      }
+
+    CaseParameters c;
+    c.file = file;
+    prm.enter_subsection("Scene");
+    for (const auto &e : dealii::Utilities::split_string_list(prm.get("Effects")))
+      c.effects.insert(e);
+    c.test    = prm.get("Test") == "uniaxial compression" ? LabTest::uniaxial_compression
+                                                          : LabTest::three_point_bending;
+    c.threads = prm.get_integer("Threads");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Specimen");
+    {
+      const auto v = dealii::Utilities::split_string_list(prm.get("Size"));
+      for (int d = 0; d < 3; ++d)
+        c.size[d] = dealii::Utilities::string_to_double(v[d]);
+    }
+    c.diameter = prm.get_double("Particle diameter");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Particles");
+    c.dem_density                            = prm.get_double("DEM density");
+    c.sph_density                            = prm.get_double("SPH density");
+    c.particle_contact.youngs_modulus        = prm.get_double("Young's modulus");
+    c.particle_contact.poissons_ratio        = prm.get_double("Poisson's ratio");
+    c.particle_contact.normal_stiffness_coeff = prm.get_double("Normal stiffness coefficient");
+    c.particle_contact.tangential_to_normal  = prm.get_double("Tangential to normal stiffness ratio");
+    c.particle_contact.normal_damping        = prm.get_double("Normal damping");
+    c.particle_contact.tangential_damping    = prm.get_double("Tangential damping");
+    c.particle_contact.friction              = prm.get_double("Friction");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Bonds");
+    c.bond.bond_modulus       = prm.get_double("Bond modulus");
+    c.bond.stiffness_ratio    = prm.get_double("Stiffness ratio");
+    c.bond.normal_strength    = prm.get_double("Normal strength");
+    c.bond.shear_strength     = prm.get_double("Shear strength");
+    c.bond.radius_coefficient = prm.get_double("Radius coefficient");
+    c.bond.criterion = prm.get("Failure criterion") == "mohr-coulomb"
+                         ? particles::BondFailureCriterion::mohr_coulomb
+                         : particles::BondFailureCriterion::tension_shear;
+    c.bond.friction_angle = prm.get_double("Friction angle") * M_PI / 180.0;
+    prm.leave_subsection();
+
+    prm.enter_subsection("Walls");
+    c.wall_stiffness_factor = prm.get_double("Stiffness factor");
+    c.wall_friction         = prm.get_double("Friction");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Loading");
+    c.loading_speed    = prm.get_double("Speed");
+    c.max_displacement = prm.get_double("Maximum displacement");
+    c.stop_fraction    = prm.get_double("Stop fraction");
+    c.span             = prm.get_double("Span");
+    c.roller_radius    = prm.get_double("Roller radius");
+    c.indenter_radius  = prm.get_double("Indenter radius");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time");
+    c.time_step     = prm.get_double("Time step");
+    c.safety_factor = prm.get_double("Safety factor");
+    c.skin_fraction = prm.get_double("Skin");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    c.output_directory  = prm.get("Directory");
+    c.series_interval   = prm.get_double("Series interval");
+    c.snapshot_interval = prm.get_double("Snapshot interval");
+    c.progress          = prm.get_bool("Progress");
+    prm.leave_subsection();
+
+    // Values the patterns cannot check.
+    require(c.diameter > 0, c, "Specimen/Particle diameter", "must be positive");
+    for (int d = 0; d < 3; ++d)
+      require(c.size[d] >= c.diameter, c, "Specimen/Size",
+              "every side must be at least one particle diameter (" +
+                std::to_string(c.diameter) + " m)");
+    require(c.dem_density > 0, c, "Particles/DEM density", "must be positive (kg/m^3)");
+    require(c.particle_contact.youngs_modulus > 0, c, "Particles/Young's modulus",
+            "must be positive (Pa)");
+    require(c.particle_contact.normal_stiffness_coeff > 0, c,
+            "Particles/Normal stiffness coefficient", "must be positive");
+    require(c.particle_contact.tangential_to_normal > 0, c,
+            "Particles/Tangential to normal stiffness ratio", "must be positive");
+    if (c.has("bonds"))
+      {
+        require(c.bond.bond_modulus > 0, c, "Bonds/Bond modulus", "must be positive (Pa)");
+        require(c.bond.stiffness_ratio > 0, c, "Bonds/Stiffness ratio", "must be positive");
+        require(c.bond.normal_strength > 0, c, "Bonds/Normal strength", "must be positive (Pa)");
+        require(c.bond.shear_strength > 0, c, "Bonds/Shear strength", "must be positive (Pa)");
+        require(c.bond.radius_coefficient > 0, c, "Bonds/Radius coefficient", "must be positive");
+      }
+    require(c.has("walls"), c, "Scene/Effects",
+            "a lab test loads the specimen through walls: add 'walls' to Effects");
+    require(c.wall_stiffness_factor > 0, c, "Walls/Stiffness factor", "must be positive");
+    require(c.loading_speed > 0, c, "Loading/Speed", "must be positive (m/s)");
+    require(c.max_displacement > 0, c, "Loading/Maximum displacement", "must be positive (m)");
+    require(c.safety_factor > 0, c, "Time/Safety factor", "must be in (0, 1]");
+    require(c.series_interval > 0, c, "Output/Series interval", "must be positive (s)");
+    require(!c.output_directory.empty(), c, "Output/Directory", "must not be empty");
+    if (c.test == LabTest::three_point_bending)
+      {
+        require(c.span < c.size[0], c, "Loading/Span",
+                "the supports must lie under the beam: span < Specimen/Size x (" +
+                  std::to_string(c.size[0]) + " m)");
+        require(c.roller_radius > 0 && c.indenter_radius > 0, c, "Loading/Roller radius",
+                "roller and indenter radii must be positive (m)");
+      }
+    return c;
+  }
+
+  void print_parameters(std::ostream &out)
+  {
+    ParameterHandler prm;
+    declare_parameters(prm);
+    prm.print_parameters(out, ParameterHandler::PRM);
+  }
+} // namespace floe::simulation

@@ -1,0 +1,33 @@
+// ParaView output of the particles: one .vtu per snapshot (points with
+// velocity, radius, intact-bond count, bond stress ratio) and one .pvd
+// record that lists them with their times. Written with deal.II's
+// DataOutBase (zero-dimensional patches, as deal.II's own particle output).
+#pragma once
+
+#include "particles/bond_list.h"
+#include "particles/particle_storage.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace floe::simulation
+{
+  class ParticleOutput
+  {
+  public:
+    /// Files go to directory/<basename>_NNNNN.vtu and directory/<basename>.pvd.
+    ParticleOutput(std::string directory, std::string basename = "particles");
+
+    /// Write one snapshot at simulated time t; returns the .vtu file name.
+    std::string write(const particles::ParticleStorage &p,
+                      const particles::BondList *bonds, double t);
+    std::size_t n_snapshots() const { return records_.size(); }
+
+  private:
+    std::string directory_, basename_;
+    std::vector<std::pair<double, std::string>> records_;
+    std::vector<int>    bond_count_;
+    std::vector<double> stress_ratio_;
+  };
+} // namespace floe::simulation

@@ -1,0 +1,353 @@
+#include "simulation/simulation.h"
+
+#include "particles/integrator.h"
+#include "simulation/input_error.h"
+#include "simulation/particle_output.h"
+#include "simulation/time_series.h"
+
+#include <deal.II/base/timer.h>
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace floe::simulation
+{
+  using particles::Vec3;
+
+  struct Simulation::Output
+  {
+    TimeSeriesWriter    series;
+    ParticleOutput      snapshots;
+    dealii::TimerOutput timers;
+    std::chrono::steady_clock::time_point start, last_progress;
+    std::size_t         step_at_start = 0;
+    bool                printed_progress = false;
+    Output(const std::string &dir, std::ostream &info)
+      : snapshots(dir)
+      , timers(info, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
+    {}
+  };
+
+  Simulation::Simulation(const CaseParameters &c, std::ostream &info)
+    : par_(c), info_(info)
+  {}
+
+  Simulation::~Simulation() = default;
+
+  void Simulation::setup()
+  {
+    if (par_.threads > 0)
+      omp_set_num_threads(int(par_.threads));
+    build_scene();
+    choose_time_step();
+  }
+
+  void Simulation::build_scene()
+  {
+    particle_law_ = par_.particle_law();
+    wall_law_     = par_.wall_law();
+    lab_          = build_lab(par_, particles_, bonds_, walls_);
+    if (par_.has("gravity"))
+      gravity_ = Vec3(0, 0, -9.81);
+    neighbors_.set_skin(par_.skin_fraction * par_.diameter);
+    rebuild_neighbors();
+
+    report_.effects.assign(par_.effects.begin(), par_.effects.end());
+    report_.n_particles = particles_.n_particles();
+    report_.n_bonds     = bonds_.n_bonds();
+  }
+
+  void Simulation::choose_time_step()
+  {
+    particles::TimeStepInputs in;
+    in.particle_law = par_.has("contact") ? &particle_law_ : nullptr;
+    in.wall_law     = par_.has("walls") ? &wall_law_ : nullptr;
+    report_.critical = particles::critical_time_step(particles_, bonds_, in);
+    const double crit = report_.critical.critical;
+    if (par_.time_step > 0.0)
+      {
+        if (par_.time_step > crit)
+          {
+            std::ostringstream m;
+            m << "the time step " << par_.time_step << " s is above the critical step "
+              << std::setprecision(4) << crit << " s of this scene (limited by "
+              << report_.critical.limited_by << "); set it to at most " << crit
+              << " s, or to 0 to use " << par_.safety_factor << " x critical";
+            throw InputError(par_.file, "Time/Time step", m.str());
+          }
+        dt_ = par_.time_step;
+      }
+    else
+      dt_ = par_.safety_factor * crit;
+    report_.time_step      = dt_;
+    report_.end_time_bound = par_.max_displacement / par_.loading_speed;
+    report_.steps_bound    = std::size_t(std::ceil(report_.end_time_bound / dt_));
+  }
+
+  void Simulation::print_report(std::ostream &o) const
+  {
+    o << "floe scene: " << (par_.test == LabTest::uniaxial_compression ? "uniaxial compression"
+                                                                       : "three-point bending")
+      << " (" << par_.file << ")\n  effects:";
+    for (const auto &e : report_.effects)
+      o << ' ' << e;
+    o << "\n  particles: " << report_.n_particles << "  bonds: " << report_.n_bonds
+      << "  walls: " << walls_.size() << "  threads: " << omp_get_max_threads()
+      << "\n  critical time step: " << std::setprecision(4) << report_.critical.critical
+      << " s (limited by " << report_.critical.limited_by
+      << "; single-spring sqrt(m/k) = " << report_.critical.single_spring << " s)"
+      << "\n  time step: " << report_.time_step << " s"
+      << "\n  at most " << report_.steps_bound << " steps to "
+      << report_.end_time_bound << " s\n";
+  }
+
+  void Simulation::rebuild_neighbors()
+  {
+    neighbors_.build(particles_);
+    contacts_.rebuild(neighbors_, bonds_, particles_.n_particles());
+  }
+
+  void Simulation::step()
+  {
+    auto &timers = out_->timers;
+    if (neighbors_.needs_rebuild(particles_, last_step_max_))
+      {
+        dealii::TimerOutput::Scope s(timers, "neighbour search");
+        rebuild_neighbors();
+      }
+    particles_.clear_forces();
+    if (par_.has("bonds"))
+      {
+        dealii::TimerOutput::Scope s(timers, "bonds");
+        bonds_.compute(particles_, dt_, time_, nullptr);
+      }
+    if (par_.has("contact"))
+      {
+        dealii::TimerOutput::Scope s(timers, "particle contacts");
+        particles::ContactEnergy e;
+        contacts_.compute(particles_, bonds_, particle_law_, dt_, &e);
+        dissipated_ += e.dissipated;
+        contact_energy_ = e.elastic;
+      }
+    {
+      dealii::TimerOutput::Scope s(timers, "walls");
+      contact::WallEnergy e;
+      walls_.compute(particles_, wall_law_, dt_, &e);
+      dissipated_ += e.dissipated;
+      wall_energy_ = e.elastic;
+    }
+    {
+      dealii::TimerOutput::Scope s(timers, "integration");
+      last_step_max_ = particles::advance_symplectic_euler(particles_, gravity_, dt_);
+      walls_.advance(dt_);
+    }
+    time_ += dt_;
+    ++step_;
+  }
+
+  EnergyBudget Simulation::energy() const
+  {
+    EnergyBudget e;
+    e.kinetic = particles_.kinetic_energy();
+    e.bond    = bonds_.total_strain_energy();
+    e.contact      = contact_energy_;
+    e.wall_contact = wall_energy_;
+    for (std::size_t i = 0; i < particles_.n_particles(); ++i)
+      e.gravity -= particles_.mass(i) * gravity_.dot(particles_.position[i]);
+    e.dissipated         = dissipated_;
+    e.released_by_breaks = bonds_.released_energy();
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      e.wall_work += walls_[k].work;
+    return e;
+  }
+
+  void Simulation::record(bool force)
+  {
+    if (!force && time_ + 0.5 * dt_ < next_series_)
+      return;
+    next_series_ += par_.series_interval;
+    dealii::TimerOutput::Scope s(out_->timers, "output");
+    const double disp = lab_displacement(lab_, walls_);
+    const double load = lab_load(lab_, walls_);
+    const double lat  = lab_lateral_strain(lab_, particles_);
+    disp_.push_back(disp);
+    load_.push_back(load);
+    lateral_.push_back(lat);
+    peak_load_ = std::max(peak_load_, load);
+    const EnergyBudget e = energy();
+    std::vector<double> row = {time_, double(step_), disp, load, lat,
+                               e.kinetic, e.bond, e.contact, e.wall_contact, e.gravity,
+                               e.dissipated, e.released_by_breaks, e.wall_work,
+                               double(bonds_.n_broken(particles::BreakMode::tension)),
+                               double(bonds_.n_broken(particles::BreakMode::shear)),
+                               double(contacts_.n_touching())};
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      {
+        row.push_back(walls_[k].reaction.x());
+        row.push_back(walls_[k].reaction.y());
+        row.push_back(walls_[k].reaction.z());
+        row.push_back(walls_[k].displacement.z());
+      }
+    out_->series.append(row);
+    out_->series.append_breaks(bonds_.events(), events_written_);
+    events_written_ = bonds_.events().size();
+  }
+
+  void Simulation::write_snapshot()
+  {
+    dealii::TimerOutput::Scope s(out_->timers, "output");
+    out_->snapshots.write(particles_, par_.has("bonds") ? &bonds_ : nullptr, time_);
+  }
+
+  bool Simulation::finished() const
+  {
+    const double disp = disp_.empty() ? 0.0 : disp_.back();
+    if (disp >= par_.max_displacement)
+      return true;
+    // The post-peak drop that ends a test is fracture: bonds must have broken
+    // (an elastic unloading transient does not stop the run).
+    const bool fractured = !par_.has("bonds") || bonds_.n_intact() < bonds_.n_bonds();
+    if (par_.stop_fraction > 0.0 && fractured && peak_load_ > 0.0 && !load_.empty() &&
+        load_.back() < par_.stop_fraction * peak_load_)
+      {
+        // Only after the peak: the load rose to the peak before falling.
+        const std::size_t peak = std::size_t(std::max_element(load_.begin(), load_.end()) - load_.begin());
+        return peak + 1 < load_.size() && disp_[peak] > 0.0;
+      }
+    return false;
+  }
+
+  void Simulation::print_progress(bool final)
+  {
+    using clock = std::chrono::steady_clock;
+    const auto   now     = clock::now();
+    const double elapsed = std::chrono::duration<double>(now - out_->start).count();
+    if (!par_.progress)
+      return;
+    if (!final && (elapsed < 3.0 || std::chrono::duration<double>(now - out_->last_progress).count() < 2.0))
+      return;
+    if (final && !out_->printed_progress)
+      return;
+    out_->last_progress    = now;
+    out_->printed_progress = true;
+    const double rate  = (step_ - out_->step_at_start) / std::max(elapsed, 1e-9);
+    const double disp  = disp_.empty() ? 0.0 : disp_.back();
+    const double frac  = std::min(1.0, disp / par_.max_displacement);
+    const double t_end = report_.end_time_bound;
+    const double eta   = rate > 0 ? (t_end - time_) / dt_ / rate : 0.0;
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(4) << "  t = " << time_ << " s, "
+      << step_ << " steps, " << std::setprecision(0) << rate << " steps/s, load "
+      << std::setprecision(2) << (load_.empty() ? 0.0 : load_.back()) / 1e3 << " kN (peak "
+      << peak_load_ / 1e3 << "), broken bonds " << (bonds_.n_bonds() - bonds_.n_intact())
+      << ", displacement " << std::setprecision(1) << 100 * frac << "% of max, ETA <= "
+      << std::setprecision(0) << eta << " s";
+    info_ << s.str() << std::endl;
+  }
+
+  double Simulation::time_steps(unsigned int n)
+  {
+    const bool had_output = bool(out_);
+    if (!had_output)
+      out_ = std::make_unique<Output>(par_.output_directory, info_);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (unsigned int k = 0; k < n; ++k)
+      step();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s / std::max(1u, n);
+  }
+
+  LabResult Simulation::run()
+  {
+    std::filesystem::create_directories(par_.output_directory);
+    out_ = std::make_unique<Output>(par_.output_directory, info_);
+    std::vector<std::string> columns = {"time", "step", "displacement", "load",
+                                        "lateral_strain", "kinetic_energy", "bond_energy",
+                                        "contact_energy", "wall_contact_energy",
+                                        "gravity_energy", "dissipated_energy",
+                                        "released_bond_energy", "wall_work",
+                                        "broken_tension", "broken_shear", "touching_pairs"};
+    std::vector<std::string> units = {"s", "-", "m", "N", "-", "J", "J", "J", "J", "J",
+                                      "J", "J", "J", "-", "-", "-"};
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+      {
+        std::string n = walls_[k].name;
+        std::replace(n.begin(), n.end(), ' ', '_');
+        for (const char *c : {"_fx", "_fy", "_fz", "_dz"})
+          {
+            columns.push_back(n + c);
+            units.push_back(c[1] == 'd' ? "m" : "N");
+          }
+      }
+    out_->series.open(par_.output_directory + "/series.h5", columns, units);
+    out_->series.set_attribute("case", par_.file);
+    out_->series.set_attribute("floe", "0.1.0");
+    initial_energy_ = energy().kinetic + energy().gravity;
+    out_->start = out_->last_progress = std::chrono::steady_clock::now();
+    out_->step_at_start = step_;
+
+    record(true);
+    write_snapshot();
+    next_snapshot_ = par_.snapshot_interval;
+    while (!finished())
+      {
+        step();
+        record(false);
+        if (par_.snapshot_interval > 0 && time_ + 0.5 * dt_ >= next_snapshot_)
+          {
+            write_snapshot();
+            next_snapshot_ += par_.snapshot_interval;
+          }
+        print_progress(false);
+        if (!particles_.position.empty() && !std::isfinite(particles_.position[0].x()))
+          throw std::runtime_error("the simulation became unstable (non-finite positions)");
+      }
+    record(true);
+    write_snapshot();
+    print_progress(true);
+
+    const LabResult r = analyse_lab(par_, lab_, disp_, load_, lateral_);
+    if (r.test == LabTest::uniaxial_compression)
+      {
+        out_->series.set_result("compressive_modulus", r.compressive_modulus);
+        out_->series.set_result("poissons_ratio", r.poissons_ratio);
+        out_->series.set_result("compressive_strength", r.compressive_strength);
+      }
+    else
+      {
+        out_->series.set_result("flexural_modulus", r.flexural_modulus);
+        out_->series.set_result("flexural_strength", r.flexural_strength);
+      }
+    out_->series.set_result("peak_load", r.peak_load);
+    out_->series.set_result("time_step", dt_);
+    out_->series.close();
+    write_curve_files(r);
+    out_->timers.print_summary();
+    return r;
+  }
+
+  void Simulation::write_curve_files(const LabResult &r) const
+  {
+    std::ofstream csv(par_.output_directory + "/curve.csv");
+    const bool uni = r.test == LabTest::uniaxial_compression;
+    csv << (uni ? "displacement_m,load_N,strain,stress_Pa,lateral_strain\n"
+                : "deflection_m,load_N,strain,stress_Pa,lateral_strain\n");
+    csv << std::setprecision(10);
+    for (std::size_t k = 0; k < disp_.size(); ++k)
+      {
+        const double strain = uni ? disp_[k] / lab_.length0
+                                  : 6.0 * lab_.height * disp_[k] / (lab_.span * lab_.span);
+        const double stress = uni ? load_[k] / lab_.area
+                                  : 3.0 * load_[k] * lab_.span /
+                                      (2.0 * lab_.width * lab_.height * lab_.height);
+        csv << disp_[k] << ',' << load_[k] << ',' << strain << ',' << stress << ','
+            << lateral_[k] << '\n';
+      }
+  }
+} // namespace floe::simulation

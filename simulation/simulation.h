@@ -1,0 +1,109 @@
+// The floe time loop (DESIGN.md "One coupling step", particle part): a
+// scene of DS particles, bonds, contacts and walls built from a case file,
+// stepped with the symplectic Euler of paper eqs 5-8, recorded to HDF5 and
+// ParaView. Private member functions are the verbs of the algorithm.
+#pragma once
+
+#include "contact/walls.h"
+#include "particles/bond_list.h"
+#include "particles/critical_time_step.h"
+#include "particles/des_contact_law.h"
+#include "particles/neighbor_list.h"
+#include "particles/pair_contacts.h"
+#include "particles/particle_storage.h"
+#include "simulation/parameters.h"
+#include "simulation/virtual_lab.h"
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace floe::simulation
+{
+  /// Energies of the whole system (J); see docs/theory.md for the balance.
+  struct EnergyBudget
+  {
+    double kinetic = 0, bond = 0, contact = 0, wall_contact = 0, gravity = 0;
+    double dissipated = 0, released_by_breaks = 0, wall_work = 0;
+    /// kinetic + stored + gravity + lost, minus the initial total and the work in.
+    double imbalance(double initial) const
+    {
+      return kinetic + bond + contact + wall_contact + gravity + dissipated +
+             released_by_breaks - initial - wall_work;
+    }
+  };
+
+  /// Start-up report: what is on and what it will cost.
+  struct StartupReport
+  {
+    std::vector<std::string> effects;
+    std::size_t n_particles = 0, n_bonds = 0;
+    particles::TimeStepEstimate critical;
+    double time_step = 0.0;
+    double end_time_bound = 0.0; ///< time at the maximum displacement (s)
+    std::size_t steps_bound = 0;
+  };
+
+  class Simulation
+  {
+  public:
+    /// info: where the start-up report, progress and timers go.
+    Simulation(const CaseParameters &c, std::ostream &info);
+    ~Simulation();
+
+    /// Build particles, bonds, walls; choose and check the time step.
+    /// Throws InputError if a user time step exceeds the critical one.
+    void setup();
+    const StartupReport &report() const { return report_; }
+    void print_report(std::ostream &out) const;
+
+    /// Run the lab test to its end, writing output; returns the analysis.
+    LabResult run();
+    /// Time n steps without output (for cost estimates), in seconds per step.
+    double time_steps(unsigned int n);
+
+    const particles::ParticleStorage &particles() const { return particles_; }
+    const particles::BondList &bonds() const { return bonds_; }
+    const contact::Walls &walls() const { return walls_; }
+    double time() const { return time_; }
+    std::size_t step_number() const { return step_; }
+    EnergyBudget energy() const;
+
+  private:
+    void build_scene();
+    void choose_time_step();
+    void rebuild_neighbors();
+    void step();
+    void record(bool force);
+    void write_snapshot();
+    void write_curve_files(const LabResult &r) const;
+    bool finished() const;
+    void print_progress(bool final);
+
+    CaseParameters              par_;
+    std::ostream               &info_;
+    particles::ParticleStorage  particles_;
+    particles::BondList         bonds_;
+    particles::NeighborList     neighbors_;
+    particles::PairContacts     contacts_;
+    particles::DesContactLaw    particle_law_, wall_law_;
+    contact::Walls              walls_;
+    LabGeometry                 lab_;
+    StartupReport               report_;
+    particles::Vec3             gravity_ = particles::Vec3::Zero();
+
+    double      dt_ = 0.0, time_ = 0.0, last_step_max_ = 0.0;
+    std::size_t step_ = 0;
+    double      dissipated_ = 0.0, contact_energy_ = 0.0, wall_energy_ = 0.0;
+    double      initial_energy_ = 0.0;
+
+    // Recording.
+    struct Output;
+    std::unique_ptr<Output> out_;
+    double next_series_ = 0.0, next_snapshot_ = 0.0;
+    std::vector<double> disp_, load_, lateral_;
+    double peak_load_ = 0.0;
+    std::size_t events_written_ = 0;
+  };
+} // namespace floe::simulation

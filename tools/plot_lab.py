@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Plot a floe virtual-lab run: stress-strain (uniaxial) or load-deflection
+(bending) from <dir>/curve.csv, with the fitted elastic line and the peak,
+written to <dir>/curve.png.  Usage: plot_lab.py OUTPUT_DIR [--title T]"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    d = sys.argv[1]
+    title = sys.argv[sys.argv.index("--title") + 1] if "--title" in sys.argv else None
+    path = os.path.join(d, "curve.csv")
+    if not os.path.exists(path):
+        sys.exit(f"plot_lab: {path} not found; run floe lab first")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    bending = "deflection_m" in rows[0]
+    x = [float(r["deflection_m" if bending else "strain"]) * (1e3 if bending else 1) for r in rows]
+    y = [float(r["load_N"]) / 1e3 if bending else float(r["stress_Pa"]) / 1e6 for r in rows]
+    results = {}
+    try:
+        import h5py
+
+        with h5py.File(os.path.join(d, "series.h5"), "r") as h:
+            results = {k: float(v[()]) for k, v in h["results"].items()}
+    except Exception:  # h5py missing or run unfinished: plot the curve only
+        pass
+    fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=120)
+    ax.plot(x, y, lw=1.2, label="floe")
+    k = max(range(len(y)), key=lambda i: y[i])
+    ax.plot([x[k]], [y[k]], "o", color="C3", label=f"peak {y[k]:.3g} {'kN' if bending else 'MPa'}")
+    if bending:
+        ax.set_xlabel("indenter displacement (mm)")
+        ax.set_ylabel("load (kN)")
+        lab = []
+        if "flexural_modulus" in results:
+            lab.append(f"E_b = {results['flexural_modulus'] / 1e6:.0f} MPa")
+        if "flexural_strength" in results:
+            lab.append(f"σ_b = {results['flexural_strength'] / 1e6:.3g} MPa")
+    else:
+        ax.set_xlabel("axial strain")
+        ax.set_ylabel("stress (MPa)")
+        lab = []
+        if "compressive_modulus" in results:
+            E = results["compressive_modulus"] / 1e6
+            lab.append(f"E_c = {E:.0f} MPa")
+            xs = [0, x[k]]
+            ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label="E_c line")
+        if "compressive_strength" in results:
+            lab.append(f"σ_c = {results['compressive_strength'] / 1e6:.3g} MPa")
+    ax.set_ylim(bottom=min(0, min(y)), top=1.15 * y[k])
+    ax.set_title(title or (", ".join(lab) if lab else d))
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    out = os.path.join(d, "curve.png")
+    fig.savefig(out)
+    print(json.dumps({"plot": out, **results}) if "--json" in sys.argv else f"plot written to {out}")
+
+
+if __name__ == "__main__":
+    main()

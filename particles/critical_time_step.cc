@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <random>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -107,6 +108,109 @@ namespace floe::particles
     };
   } // namespace
 
+  /// Largest eigenvalue of the mass-scaled bond stiffness M^-1/2 K M^-1/2
+  /// by Lanczos iteration (matrix-free, the element kinematics of
+  /// element_matrix()). Ritz values approach lambda_max from below and the
+  /// extreme one converges fast; iterate until it is stationary.
+  double lanczos_bond_lambda_max(const ParticleStorage &p, const BondList &bonds,
+                                 unsigned int max_iterations)
+  {
+    const std::size_t n = p.n_particles(), dofs = 6 * n;
+    if (bonds.n_intact() == 0)
+      return 0.0;
+    std::vector<double> scale(dofs);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        {
+          scale[6 * i + c]     = std::sqrt(p.inv_mass[i]);
+          scale[6 * i + 3 + c] = std::sqrt(p.inv_inertia[i]);
+        }
+    auto apply = [&](const std::vector<double> &x, std::vector<double> &y) {
+      std::fill(y.begin(), y.end(), 0.0);
+      for (std::size_t b = 0; b < bonds.n_bonds(); ++b)
+        {
+          if (!bonds.intact(b))
+            continue;
+          const std::uint32_t i = bonds.first(b), j = bonds.second(b);
+          const Vec3   d  = p.position[j] - p.position[i];
+          const double L  = d.norm();
+          const Vec3   nn = d / L;
+          const double li = L * p.radius[i] / (p.radius[i] + p.radius[j]), lj = L - li;
+          auto u = [&](std::size_t k, int off) {
+            return Vec3(x[6 * k + off] * scale[6 * k + off], x[6 * k + off + 1] * scale[6 * k + off + 1],
+                        x[6 * k + off + 2] * scale[6 * k + off + 2]);
+          };
+          const Vec3 du = u(j, 0) - u(i, 0), ti = u(i, 3), tj = u(j, 3), dt = tj - ti;
+          const double en = nn.dot(du);
+          Vec3 es = du - nn.dot(du) * nn + nn.cross(li * ti + lj * tj);
+          const double et = nn.dot(dt);
+          const Vec3 eb = dt - nn.dot(dt) * nn;
+          // generalised forces D e
+          const double fn = bonds.kn(b) * en, ft = bonds.k_twist(b) * et;
+          const Vec3 fs = bonds.ks(b) * es, fb = bonds.k_bend(b) * eb;
+          // y += B^T f
+          const Vec3 fu = fn * nn + fs; // on u_j (+), u_i (-)
+          const Vec3 fti = -li * nn.cross(fs) - ft * nn - fb;
+          const Vec3 ftj = -lj * nn.cross(fs) + ft * nn + fb;
+          for (int c = 0; c < 3; ++c)
+            {
+              y[6 * i + c] -= fu[c];
+              y[6 * j + c] += fu[c];
+              y[6 * i + 3 + c] += fti[c];
+              y[6 * j + 3 + c] += ftj[c];
+            }
+        }
+      for (std::size_t k = 0; k < dofs; ++k)
+        y[k] *= scale[k];
+    };
+    std::vector<double> v(dofs), v_prev(dofs, 0.0), w(dofs);
+    std::mt19937_64 rng(12345); // fixed seed: the same estimate every run
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    double norm = 0.0;
+    for (auto &e : v)
+      {
+        e = uni(rng);
+        norm += e * e;
+      }
+    for (auto &e : v)
+      e /= std::sqrt(norm);
+    std::vector<double> alpha, beta;
+    double lambda = 0.0, last = -1.0, b_prev = 0.0;
+    for (unsigned int it = 0; it < max_iterations; ++it)
+      {
+        apply(v, w);
+        double a = 0.0;
+        for (std::size_t k = 0; k < dofs; ++k)
+          a += w[k] * v[k];
+        double bn = 0.0;
+        for (std::size_t k = 0; k < dofs; ++k)
+          {
+            w[k] -= a * v[k] + b_prev * v_prev[k];
+            bn += w[k] * w[k];
+          }
+        bn = std::sqrt(bn);
+        alpha.push_back(a);
+        Eigen::VectorXd diag = Eigen::Map<Eigen::VectorXd>(alpha.data(), alpha.size());
+        Eigen::VectorXd sub(alpha.size() > 1 ? alpha.size() - 1 : 0);
+        for (std::size_t k = 0; k + 1 < alpha.size(); ++k)
+          sub[k] = beta[k];
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es;
+        es.computeFromTridiagonal(diag, sub, Eigen::EigenvaluesOnly);
+        lambda = es.eigenvalues().maxCoeff();
+        if (it > 20 && std::abs(lambda - last) <= 1e-9 * lambda)
+          break;
+        last = lambda;
+        if (bn <= 1e-14 * std::abs(lambda))
+          break; // invariant subspace: exact
+        beta.push_back(bn);
+        b_prev = bn;
+        v_prev.swap(v);
+        for (std::size_t k = 0; k < dofs; ++k)
+          v[k] = w[k] / bn;
+      }
+    return lambda;
+  }
+
   TimeStepEstimate critical_time_step(const ParticleStorage &p,
                                       const BondList        &bonds,
                                       const TimeStepInputs  &in)
@@ -115,7 +219,11 @@ namespace floe::particles
     TimeStepEstimate  est;
     if (n == 0)
       return est;
-    Rows stiff(n), damp(n);
+    // Bonds: Gershgorin bound (rigorous) and Lanczos value (exact top
+    // eigenvalue). Contacts and walls, whose directions are not known in
+    // advance, get a direction-independent Gershgorin bound; by Weyl's
+    // inequality the two parts add.
+    Rows bond_rows(n), extra(n), damp(n);
     std::vector<int> n_bonds(n, 0);
     double k_max = 0.0, m_min = p.mass(0);
     for (std::size_t i = 0; i < n; ++i)
@@ -129,15 +237,16 @@ namespace floe::particles
         const Vec3   d  = p.position[j] - p.position[i];
         const double L  = d.norm();
         const double li = L * p.radius[i] / (p.radius[i] + p.radius[j]);
-        stiff.add(element_matrix(d / L, li, L - li, bonds.kn(b), bonds.ks(b),
-                                 bonds.k_twist(b), bonds.k_bend(b)), i, j, p);
+        bond_rows.add(element_matrix(d / L, li, L - li, bonds.kn(b), bonds.ks(b),
+                                     bonds.k_twist(b), bonds.k_bend(b)), i, j, p);
         ++n_bonds[i];
         ++n_bonds[j];
         k_max = std::max(k_max, bonds.kn(b));
       }
-    double lambda_bonds = 0.0;
+    double bonds_bound = 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      lambda_bonds = std::max(lambda_bonds, stiff.bound(i));
+      if (n_bonds[i] > 0)
+        bonds_bound = std::max(bonds_bound, bond_rows.bound(i));
 
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -147,7 +256,7 @@ namespace floe::particles
             const double free_slots = std::max(0, in.max_contacts - n_bonds[i]);
             const DesContactLaw &law = *in.particle_law;
             const double kn = law.normal_stiffness(r), ks = law.tangential_stiffness(r);
-            stiff.add_any_direction(kn, ks, r, i, p.inv_mass[i], free_slots, p);
+            extra.add_any_direction(kn, ks, r, i, p.inv_mass[i], free_slots, p);
             const double m_eff = 0.5 * m;
             const double cn = law.parameters().normal_damping * 2 * std::sqrt(m_eff * kn);
             const double ct = law.parameters().tangential_damping * 2 * std::sqrt(m_eff * ks);
@@ -158,30 +267,38 @@ namespace floe::particles
           {
             const DesContactLaw &law = *in.wall_law;
             const double kn = law.normal_stiffness(r), ks = law.tangential_stiffness(r);
-            stiff.add_any_direction(kn, ks, r, i, 0.0, in.simultaneous_walls, p);
+            extra.add_any_direction(kn, ks, r, i, 0.0, in.simultaneous_walls, p);
             const double cn = law.parameters().normal_damping * 2 * std::sqrt(m * kn);
             const double ct = law.parameters().tangential_damping * 2 * std::sqrt(m * ks);
             damp.add_any_direction(cn, ct, r, i, 0.0, in.simultaneous_walls, p);
             k_max = std::max(k_max, kn);
           }
       }
-    double lambda = 0.0, gamma = 0.0;
+    double extra_bound = 0.0, gamma = 0.0;
     for (std::size_t i = 0; i < n; ++i)
       {
-        lambda = std::max(lambda, stiff.bound(i));
-        gamma  = std::max(gamma, damp.bound(i));
+        extra_bound = std::max(extra_bound, extra.bound(i));
+        gamma       = std::max(gamma, damp.bound(i));
       }
+    const double bonds_lanczos = lanczos_bond_lambda_max(p, bonds, in.lanczos_iterations);
+    // Never trust the Lanczos value above the rigorous bound.
+    const double lambda       = std::min(bonds_lanczos, bonds_bound) + extra_bound;
+    const double lambda_bound = bonds_bound + extra_bound;
     if (lambda <= 0.0)
       {
-        est.critical   = std::numeric_limits<double>::infinity();
+        est.critical = est.critical_bound = std::numeric_limits<double>::infinity();
         est.limited_by = "nothing";
         return est;
       }
-    est.omega_max     = std::sqrt(lambda);
-    est.damping_rate  = gamma;
-    est.critical      = 2.0 / lambda * (std::sqrt(lambda + 0.25 * gamma * gamma) - 0.5 * gamma);
-    est.single_spring = k_max > 0 ? std::sqrt(m_min / k_max) : 0.0;
-    est.limited_by    = lambda_bonds >= 0.5 * lambda ? "bonds" : (in.wall_law ? "walls" : "contacts");
+    auto limit = [gamma](double L) {
+      return 2.0 / L * (std::sqrt(L + 0.25 * gamma * gamma) - 0.5 * gamma);
+    };
+    est.omega_max      = std::sqrt(lambda);
+    est.damping_rate   = gamma;
+    est.critical       = limit(lambda);
+    est.critical_bound = limit(lambda_bound);
+    est.single_spring  = k_max > 0 ? std::sqrt(m_min / k_max) : 0.0;
+    est.limited_by     = bonds_lanczos >= extra_bound ? "bonds" : (in.wall_law ? "walls" : "contacts");
     return est;
   }
 } // namespace floe::particles

@@ -9,9 +9,12 @@
 // M^-1/2 K M^-1/2 (3x3 blocks: translation and rotation of every sphere)
 // gives omega_max^2 <= Lambda. Dashpots (contacts, walls) lower the limit to
 // dt < (2/Lambda)(sqrt(Lambda + Gamma^2/4) - Gamma/2), Gamma a Gershgorin
-// bound on the mass-scaled damping. The result is a rigorous lower bound on
-// the true stability limit of the linearised system; floe uses
-// "safety factor" x that value by default and refuses any step above it.
+// bound on the mass-scaled damping. For the bonds floe also finds the exact
+// top eigenvalue by Lanczos iteration; `critical` uses it (the true limit
+// of the linearised lattice, with the contacts and walls bounded on top by
+// Weyl's inequality), `critical_bound` uses Gershgorin throughout (a
+// rigorous, about 2.5x smaller, value). floe uses "safety factor" x
+// `critical` by default and refuses any step above `critical`.
 #pragma once
 
 #include "particles/bond_list.h"
@@ -24,7 +27,8 @@ namespace floe::particles
 {
   struct TimeStepEstimate
   {
-    double critical     = 0.0; ///< stability limit (s)
+    double critical     = 0.0; ///< stability limit (s), Lanczos for the bonds
+    double critical_bound = 0.0; ///< rigorous Gershgorin lower bound (s)
     double omega_max    = 0.0; ///< bound on the highest frequency (rad/s)
     double damping_rate = 0.0; ///< Gamma (1/s)
     double single_spring = 0.0; ///< sqrt(m_min / k_max), for reference
@@ -37,6 +41,7 @@ namespace floe::particles
     const DesContactLaw *wall_law     = nullptr; ///< null: no walls
     int  simultaneous_walls = 2;  ///< walls one sphere may touch at once
     int  max_contacts       = 12; ///< contacts one sphere may have at once
+    unsigned int lanczos_iterations = 300;
   };
 
   TimeStepEstimate critical_time_step(const ParticleStorage &p,

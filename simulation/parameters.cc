@@ -125,8 +125,9 @@ namespace floe::simulation
     prm.declare_entry("Time step", "0", Double(0),
                       "Particle time step (s). 0: safety factor x the critical step. A "
                       "value above the critical step is refused.");
-    prm.declare_entry("Safety factor", "0.5", Double(0, 1),
-                      "Fraction of the critical time step used when Time step = 0.");
+    prm.declare_entry("Safety factor", "0.8", Double(0, 1),
+                      "Fraction of the critical time step used when Time step = 0 "
+                      "(docs/theory.md: 0.5 and 0.8 give the same lab results to 0.003%).");
     prm.declare_entry("Skin", "0.1", Double(0, 2),
                       "Verlet skin of the neighbour list as a fraction of D.");
     prm.leave_subsection();

@@ -56,7 +56,7 @@ namespace floe::simulation
 
     // Time
     double time_step = 0.0;
-    double safety_factor = 0.5;
+    double safety_factor = 0.8;
     double skin_fraction = 0.1;
 
     // Output

@@ -101,7 +101,8 @@ namespace floe::simulation
       << "  walls: " << walls_.size() << "  threads: " << omp_get_max_threads()
       << "\n  critical time step: " << std::setprecision(4) << report_.critical.critical
       << " s (limited by " << report_.critical.limited_by
-      << "; single-spring sqrt(m/k) = " << report_.critical.single_spring << " s)"
+      << "; rigorous Gershgorin bound " << report_.critical.critical_bound
+      << " s; single-spring sqrt(m/k) " << report_.critical.single_spring << " s)"
       << "\n  time step: " << report_.time_step << " s"
       << "\n  at most " << report_.steps_bound << " steps to "
       << report_.end_time_bound << " s\n";

@@ -4,7 +4,8 @@ add_library(floe_particles
   bond_list.cc
   pair_contacts.cc
   critical_time_step.cc
-  integrator.cc)
+  integrator.cc
+  calibration_formulas.cc)
 target_include_directories(floe_particles PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(floe_particles PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(floe_particles PRIVATE ${FLOE_FAST_FLAGS} -Wall -Wextra)

@@ -187,7 +187,8 @@ namespace floe::simulation
                                e.dissipated, e.released_by_breaks, e.wall_work,
                                double(bonds_.n_broken(particles::BreakMode::tension)),
                                double(bonds_.n_broken(particles::BreakMode::shear)),
-                               double(contacts_.n_touching())};
+                               double(contacts_.n_touching()),
+                               e.imbalance(initial_energy_)};
     for (std::size_t k = 0; k < walls_.size(); ++k)
       {
         row.push_back(walls_[k].reaction.x());
@@ -273,9 +274,10 @@ namespace floe::simulation
                                         "contact_energy", "wall_contact_energy",
                                         "gravity_energy", "dissipated_energy",
                                         "released_bond_energy", "wall_work",
-                                        "broken_tension", "broken_shear", "touching_pairs"};
+                                        "broken_tension", "broken_shear", "touching_pairs",
+                                        "energy_imbalance"};
     std::vector<std::string> units = {"s", "-", "m", "N", "-", "J", "J", "J", "J", "J",
-                                      "J", "J", "J", "-", "-", "-"};
+                                      "J", "J", "J", "-", "-", "-", "J"};
     for (std::size_t k = 0; k < walls_.size(); ++k)
       {
         std::string n = walls_[k].name;
@@ -289,7 +291,7 @@ namespace floe::simulation
     out_->series.open(par_.output_directory + "/series.h5", columns, units);
     out_->series.set_attribute("case", par_.file);
     out_->series.set_attribute("floe", "0.1.0");
-    initial_energy_ = energy().kinetic + energy().gravity;
+    initial_energy_ = energy().total();
     out_->start = out_->last_progress = std::chrono::steady_clock::now();
     out_->step_at_start = step_;
 

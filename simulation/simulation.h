@@ -26,11 +26,13 @@ namespace floe::simulation
   {
     double kinetic = 0, bond = 0, contact = 0, wall_contact = 0, gravity = 0;
     double dissipated = 0, released_by_breaks = 0, wall_work = 0;
-    /// kinetic + stored + gravity + lost, minus the initial total and the work in.
+    /// Mechanical energy held by the system now.
+    double total() const { return kinetic + bond + contact + wall_contact + gravity; }
+    /// Energy balance error: held + lost - (initial + work put in). Zero for
+    /// an exact integrator; the stability suite bounds it.
     double imbalance(double initial) const
     {
-      return kinetic + bond + contact + wall_contact + gravity + dissipated +
-             released_by_breaks - initial - wall_work;
+      return total() + dissipated + released_by_breaks - initial - wall_work;
     }
   };
 

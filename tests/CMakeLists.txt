@@ -1,1 +1,50 @@
+# floe test suite (GoogleTest). Labels: unit, integration, slow.
+# CI runs `ctest -LE slow`; the whole non-slow suite stays well inside a few
+# minutes on 2 cores.
+include(GoogleTest)
 
+# Particle and contact tests: no deal.II, fast to compile. They run on one
+# OpenMP thread: the systems are tiny (the fork/join of a second thread
+# costs more than it gains) and ctest may run several tests at once.
+function(floe_particle_test name label)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${name} PRIVATE floe_contact floe_particles GTest::gtest_main)
+  # deal.II empties CMAKE_CXX_FLAGS_RELEASE; the templated pair loops are
+  # instantiated here, so compile them as the engine is compiled.
+  target_compile_options(${name} PRIVATE ${FLOE_FAST_FLAGS})
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${label}" ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
+endfunction()
+
+# Tests of simulation/ (parameters, Simulation): deal.II through
+# floe_simulation. deal_ii_setup_target needs the plain (keyword-less)
+# target_link_libraries signature on the target.
+function(floe_simulation_test name label threads timeout)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE FLOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(${name} floe_simulation GTest::gtest_main)
+  deal_ii_setup_target(${name})
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${label}" ENVIRONMENT "OMP_NUM_THREADS=${threads}" TIMEOUT ${timeout})
+endfunction()
+
+floe_particle_test(floe_contact_law_tests unit unit/contact_law_test.cc)
+floe_particle_test(floe_bond_tests unit unit/bond_test.cc)
+floe_particle_test(floe_symmetry_tests unit unit/symmetry_test.cc)
+floe_particle_test(floe_conservation_tests unit unit/conservation_test.cc)
+floe_particle_test(floe_neighbor_list_tests unit unit/neighbor_list_test.cc)
+floe_particle_test(floe_hcp_lattice_tests unit unit/hcp_lattice_test.cc)
+floe_particle_test(floe_critical_time_step_tests unit unit/critical_time_step_test.cc)
+floe_simulation_test(floe_input_error_tests unit 1 300 unit/input_error_test.cc)
+
+# End-to-end lab runs (coarse specimens, each well under 30 s on one core).
+floe_simulation_test(floe_lab_integration_tests integration 1 240 integration/lab_test.cc)
+
+# The paper's resolution: minutes on one core (label 'slow', not in CI).
+# One thread as well: on a shared machine a spinning second OpenMP thread
+# can cost more than it gains.
+floe_simulation_test(floe_lab_slow_tests slow 1 3000 integration/lab_slow_test.cc)

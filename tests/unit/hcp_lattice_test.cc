@@ -1,0 +1,143 @@
+// The HCP specimen (paper §3.2, "hexagonal close packing"): touching
+// spheres, 12 neighbours inside (6 in the layer, 3 above, 3 below, the ones
+// above mirroring the ones below: ABAB stacking, not FCC's ABC), the
+// close-packing density sqrt(2)/D^3, and the paper's count: a 0.2 x 0.2 x
+// 0.5 m box at D = 20 mm holds 3,906 spheres.
+#include "test_support.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+  using namespace floe;
+  using particles::HcpBox;
+  using particles::Vec3;
+
+  TEST(Hcp, PaperSpecimenHas3906Particles)
+  {
+    HcpBox box;
+    box.lower    = Vec3::Zero();
+    box.upper    = Vec3(0.2, 0.2, 0.5);
+    box.diameter = 0.02;
+    EXPECT_EQ(particles::hcp_positions(box).size(), 3906u);
+  }
+
+  struct Lattice
+  {
+    particles::ParticleStorage p;
+    particles::BondList        bonds;
+    std::vector<int>           count;
+    Vec3 lo, hi;
+  };
+
+  Lattice build(const HcpBox &box)
+  {
+    Lattice l;
+    const std::size_t first = particles::add_hcp_particles(l.p, box, 900.0, 0.0);
+    particles::bond_touching_pairs(l.p, l.bonds, particles::BondParameters{}, first);
+    l.bonds.finalize(l.p.n_particles());
+    l.bonds.intact_count(l.count);
+    l.lo = l.hi = l.p.position[0];
+    for (const Vec3 &x : l.p.position)
+      {
+        l.lo = l.lo.cwiseMin(x);
+        l.hi = l.hi.cwiseMax(x);
+      }
+    return l;
+  }
+
+  bool interior(const Lattice &l, const Vec3 &x, double margin)
+  {
+    return ((x - l.lo).minCoeff() > margin) && ((l.hi - x).minCoeff() > margin);
+  }
+
+  TEST(Hcp, InteriorParticlesHaveTwelveTouchingBonds)
+  {
+    for (int axis : {2, 0, 1})
+      {
+        HcpBox box;
+        box.lower         = Vec3(-0.05, 0.1, 0.02);
+        box.upper         = box.lower + Vec3(0.16, 0.14, 0.18);
+        box.diameter      = 0.02;
+        box.stacking_axis = axis;
+        const Lattice l = build(box);
+        const double D = box.diameter;
+
+        // Every bond joins touching spheres (centre distance D); no pair of
+        // spheres overlaps.
+        for (std::size_t b = 0; b < l.bonds.n_bonds(); ++b)
+          EXPECT_NEAR((l.p.position[l.bonds.second(b)] - l.p.position[l.bonds.first(b)]).norm(),
+                      D, 1e-9 * D);
+        particles::NeighborList nl(0.0);
+        nl.build(l.p);
+        for (std::size_t i = 0; i < l.p.n_particles(); ++i)
+          for (std::uint32_t k = nl.row_begin(i); k < nl.row_begin(i + 1); ++k)
+            EXPECT_GT((l.p.position[nl.neighbor(k)] - l.p.position[i]).norm(), D * (1 - 1e-9));
+
+        // A particle farther than 1.5 D from the lattice's bounding faces has
+        // all its neighbours (they lie within D).
+        std::size_t n_interior = 0;
+        for (std::size_t i = 0; i < l.p.n_particles(); ++i)
+          {
+            EXPECT_LE(l.count[i], 12);
+            if (!interior(l, l.p.position[i], 1.5 * D))
+              continue;
+            ++n_interior;
+            EXPECT_EQ(l.count[i], 12) << "particle " << i;
+            // 6 in the layer, 3 above and 3 below, above = mirror of below.
+            std::vector<Vec3> up, down;
+            int in_plane = 0;
+            for (std::uint32_t k = l.bonds.incident_begin(i); k < l.bonds.incident_begin(i + 1); ++k)
+              {
+                const std::uint32_t b = l.bonds.incident(k);
+                const std::uint32_t j = l.bonds.first(b) == i ? l.bonds.second(b) : l.bonds.first(b);
+                Vec3 d = (l.p.position[j] - l.p.position[i]) / D;
+                if (std::abs(d[axis]) < 1e-9)
+                  ++in_plane;
+                else
+                  {
+                    // layer spacing sqrt(2/3) D
+                    EXPECT_NEAR(std::abs(d[axis]), std::sqrt(2.0 / 3.0), 1e-9);
+                    const bool above = d[axis] > 0;
+                    d[axis] = 0;
+                    (above ? up : down).push_back(d);
+                  }
+              }
+            EXPECT_EQ(in_plane, 6);
+            ASSERT_EQ(up.size(), 3u);
+            ASSERT_EQ(down.size(), 3u);
+            for (const Vec3 &u : up)
+              EXPECT_TRUE(std::any_of(down.begin(), down.end(),
+                                      [&](const Vec3 &d) { return (d - u).norm() < 1e-9; }))
+                << "not ABAB (HCP) stacking";
+          }
+        test::report("HCP interior particles checked, axis " + std::to_string(axis),
+                     double(n_interior), 0.0);
+        EXPECT_GT(n_interior, 20u) << "axis " << axis;
+      }
+  }
+
+  TEST(Hcp, InteriorDensityIsCloseAPacking)
+  {
+    // HCP fills pi/(3 sqrt 2) = 74.05% of space: sqrt(2)/D^3 spheres per
+    // unit volume. Count the centres in an inner box away from the faces.
+    HcpBox box;
+    box.upper    = Vec3(0.4, 0.4, 0.4);
+    box.diameter = 0.02;
+    const std::vector<Vec3> x = particles::hcp_positions(box);
+    const Vec3 a(0.1, 0.1, 0.1), b(0.3, 0.3, 0.3);
+    const double count = double(std::count_if(x.begin(), x.end(), [&](const Vec3 &v) {
+      return (v - a).minCoeff() >= 0 && (b - v).minCoeff() > 0;
+    }));
+    const double expected = std::sqrt(2.0) / std::pow(box.diameter, 3) * 0.2 * 0.2 * 0.2;
+    // A 10 x 10 x 12 layer window: the boundary cut is at most one layer
+    // of the ~12 in each direction, a few percent.
+    test::report("HCP centres per volume in an inner window", count, expected);
+    EXPECT_NEAR(count / expected, 1.0, 0.05);
+  }
+} // namespace

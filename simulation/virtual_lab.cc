@@ -4,6 +4,7 @@
 #include "simulation/lab_analysis.h"
 
 #include <cmath>
+#include <limits>
 
 namespace floe::simulation
 {
@@ -58,18 +59,34 @@ namespace floe::simulation
     else
       {
         const double xc = 0.5 * (lo.x() + hi.x());
+        // Each cylinder (axis y at x = xa) is placed so that it just touches
+        // the nearest sphere under (or over) it: the lattice need not have a
+        // column exactly at the support, and the test starts without a gap
+        // or an overlap.
+        auto touching_height = [&](double xa, double R, bool below) {
+          double z = below ? std::numeric_limits<double>::max() : -std::numeric_limits<double>::max();
+          for (std::size_t i = first; i < p.n_particles(); ++i)
+            {
+              const double dx = p.position[i].x() - xa, reach = R + p.radius[i];
+              if (std::abs(dx) >= reach)
+                continue;
+              const double dz = std::sqrt(reach * reach - dx * dx);
+              z = below ? std::min(z, p.position[i].z() - dz) : std::max(z, p.position[i].z() + dz);
+            }
+          return z;
+        };
         w.shape  = contact::WallShape::cylinder;
         w.normal = Vec3::UnitY();
         w.name   = "left support";
         w.radius = c.roller_radius;
-        w.point  = Vec3(xc - 0.5 * c.span, 0, lo.z() - r - c.roller_radius);
+        w.point  = Vec3(xc - 0.5 * c.span, 0, touching_height(xc - 0.5 * c.span, c.roller_radius, true));
         walls.add(w);
         w.name  = "right support";
-        w.point = Vec3(xc + 0.5 * c.span, 0, lo.z() - r - c.roller_radius);
+        w.point = Vec3(xc + 0.5 * c.span, 0, touching_height(xc + 0.5 * c.span, c.roller_radius, true));
         walls.add(w);
         w.name     = "indenter";
         w.radius   = c.indenter_radius;
-        w.point    = Vec3(xc, 0, hi.z() + r + c.indenter_radius);
+        w.point    = Vec3(xc, 0, touching_height(xc, c.indenter_radius, false));
         w.velocity = Vec3(0, 0, -c.loading_speed);
         g.loading_wall = walls.add(w);
         g.width  = c.size[1];

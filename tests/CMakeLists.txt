@@ -39,6 +39,7 @@ floe_particle_test(floe_conservation_tests unit unit/conservation_test.cc)
 floe_particle_test(floe_neighbor_list_tests unit unit/neighbor_list_test.cc)
 floe_particle_test(floe_hcp_lattice_tests unit unit/hcp_lattice_test.cc)
 floe_particle_test(floe_critical_time_step_tests unit unit/critical_time_step_test.cc)
+floe_particle_test(floe_calibration_formulas_tests unit unit/calibration_formulas_test.cc)
 floe_simulation_test(floe_input_error_tests unit 1 300 unit/input_error_test.cc)
 
 # End-to-end lab runs (coarse specimens, each well under 30 s on one core).

@@ -2,7 +2,8 @@
 """Sweep one micro-parameter of a floe virtual-lab case and tabulate the
 macro result: the measured sweeps of docs/lab.md (paper Figs 4, 6, 9, 12, 15).
 
-usage: lab_sweep.py TEST CASE PARAMS VALUES... [--set S/E=V ...] [--floe PATH]
+usage: lab_sweep.py --replot NAME
+       lab_sweep.py TEST CASE PARAMS VALUES... [--set S/E=V ...] [--floe PATH]
                     [--out NAME] [--scale S] [--label L]
   TEST    uniaxial | bending
   PARAMS  one entry, or several joined by ',' that all take each value
@@ -34,8 +35,38 @@ _use_debian_python()
 import tempfile
 
 
+def plot(name, test, label, scale, rows):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    uni = test == "uniaxial"
+    keys = ["compressive_modulus_Pa", "compressive_strength_Pa"] if uni else ["flexural_modulus_Pa", "flexural_strength_Pa"]
+    names = {"compressive_modulus_Pa": "E_c (MPa)", "compressive_strength_Pa": "σ_c (MPa)",
+             "flexural_modulus_Pa": "E_b (MPa)", "flexural_strength_Pa": "σ_b (MPa)"}
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), dpi=110)
+    xs = [r["value"] / scale for r in rows]
+    for ax, k in zip(axes, keys):
+        ax.plot(xs, [r[k] / 1e6 for r in rows], "o-")
+        ax.set_xlabel(label)
+        ax.set_ylabel(names[k])
+        ax.grid(alpha=0.3)
+        ax.set_ylim(bottom=0)
+    fig.suptitle(f"floe {test}: {label} sweep")
+    fig.tight_layout()
+    fig.savefig(f"docs/figures/{name}.png")
+
+
 def main():
     args = sys.argv[1:]
+    if args[:1] == ["--replot"]:
+        # Redraw docs/figures/NAME.png from its NAME.json.
+        name = args[1]
+        with open(f"docs/figures/{name}.json") as f:
+            d = json.load(f)
+        plot(name, d["test"], d.get("label", d["params"][0]), d.get("scale", 1.0), d["rows"])
+        return
     opts = {"--set": [], "--floe": ["build/floe"], "--out": [None], "--scale": ["1"], "--label": [None]}
     rest = []
     k = 0
@@ -85,23 +116,8 @@ def main():
         os.makedirs("docs/figures", exist_ok=True)
         with open(f"docs/figures/{out}.json", "w") as f:
             json.dump({"test": test, "case": case, "params": params, "set": opts["--set"],
-                       "rows": rows}, f, indent=1)
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        fig, axes = plt.subplots(1, 2, figsize=(9, 3.6), dpi=110)
-        xs = [r["value"] / scale for r in rows]
-        for ax, k in zip(axes, keys[:2]):
-            ax.plot(xs, [r[k] / 1e6 for r in rows], "o-")
-            ax.set_xlabel(label)
-            ax.set_ylabel(names[k])
-            ax.grid(alpha=0.3)
-            ax.set_ylim(bottom=0)
-        fig.suptitle(f"floe {test}: {label} sweep")
-        fig.tight_layout()
-        fig.savefig(f"docs/figures/{out}.png")
+                       "label": label, "scale": scale, "rows": rows}, f, indent=1)
+        plot(out, test, label, scale, rows)
 
 
 if __name__ == "__main__":

@@ -145,6 +145,13 @@ namespace floe::simulation
     }
     {
       dealii::TimerOutput::Scope s(timers, "integration");
+      // On steps that will be recorded keep v_{n-1/2} for the energy.
+      energy_velocities_valid_ = time_ + 1.5 * dt_ >= next_series_;
+      if (energy_velocities_valid_)
+        {
+          velocity_before_.assign(particles_.velocity.begin(), particles_.velocity.end());
+          spin_before_.assign(particles_.angular_velocity.begin(), particles_.angular_velocity.end());
+        }
       last_step_max_ = particles::advance_symplectic_euler(particles_, gravity_, dt_);
       walls_.advance(dt_);
     }
@@ -155,12 +162,24 @@ namespace floe::simulation
   EnergyBudget Simulation::energy() const
   {
     EnergyBudget e;
-    e.kinetic = particles_.kinetic_energy();
+    const std::size_t n = particles_.n_particles();
+    // Symplectic Euler is leapfrog with v_{n+1/2} = the new velocity: the
+    // energy it conserves pairs U(x_n) (the bond and contact energies of the
+    // forces just computed) with 1/2 m v_{n-1/2}.v_{n+1/2} and the gravity
+    // potential at x_n. The plain 1/2 m v^2 + U oscillates by O(omega dt).
+    const bool leapfrog = energy_velocities_valid_ && velocity_before_.size() == n;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const Vec3 &v = particles_.velocity[i], &w = particles_.angular_velocity[i];
+        const Vec3 &v0 = leapfrog ? velocity_before_[i] : v;
+        const Vec3 &w0 = leapfrog ? spin_before_[i] : w;
+        e.kinetic += 0.5 * particles_.mass(i) * v.dot(v0) + 0.5 * particles_.inertia(i) * w.dot(w0);
+        const Vec3 x = leapfrog ? Vec3(particles_.position[i] - v * dt_) : particles_.position[i];
+        e.gravity -= particles_.mass(i) * gravity_.dot(x);
+      }
     e.bond    = bonds_.total_strain_energy();
     e.contact      = contact_energy_;
     e.wall_contact = wall_energy_;
-    for (std::size_t i = 0; i < particles_.n_particles(); ++i)
-      e.gravity -= particles_.mass(i) * gravity_.dot(particles_.position[i]);
     e.dissipated         = dissipated_;
     e.released_by_breaks = bonds_.released_energy();
     for (std::size_t k = 0; k < walls_.size(); ++k)

@@ -99,6 +99,9 @@ namespace floe::simulation
     std::size_t step_ = 0;
     double      dissipated_ = 0.0, contact_energy_ = 0.0, wall_energy_ = 0.0;
     double      initial_energy_ = 0.0;
+    // Velocities before the last kick, kept on recorded steps only.
+    std::vector<particles::Vec3> velocity_before_, spin_before_;
+    bool energy_velocities_valid_ = false;
 
     // Recording.
     struct Output;

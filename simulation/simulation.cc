@@ -347,6 +347,24 @@ namespace floe::simulation
         out_->series.set_result("flexural_strength", r.flexural_strength);
       }
     out_->series.set_result("peak_load", r.peak_load);
+    {
+      // The final state, for the fracture picture of tools/plot_lab.py.
+      const std::size_t n = particles_.n_particles();
+      std::vector<double> x(n), y(n), z(n), bonds(n);
+      std::vector<int> count;
+      bonds_.intact_count(count);
+      for (std::size_t i = 0; i < n; ++i)
+        {
+          x[i] = particles_.position[i].x();
+          y[i] = particles_.position[i].y();
+          z[i] = particles_.position[i].z();
+          bonds[i] = count.empty() ? 0.0 : count[i];
+        }
+      out_->series.write_array("final", "x", x);
+      out_->series.write_array("final", "y", y);
+      out_->series.write_array("final", "z", z);
+      out_->series.write_array("final", "intact_bonds", bonds);
+    }
     out_->series.set_result("time_step", dt_);
     out_->series.close();
     write_curve_files(r);

@@ -176,6 +176,25 @@ namespace floe::simulation
     H5Gclose(g);
   }
 
+  void TimeSeriesWriter::write_array(const std::string &group, const std::string &name,
+                                     const std::vector<double> &values)
+  {
+    if (file_ < 0)
+      return;
+    if (H5Lexists(file_, group.c_str(), H5P_DEFAULT) <= 0)
+      H5Gclose(H5Gcreate2(file_, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    hid_t g = H5Gopen2(file_, group.c_str(), H5P_DEFAULT);
+    if (H5Lexists(g, name.c_str(), H5P_DEFAULT) > 0)
+      H5Ldelete(g, name.c_str(), H5P_DEFAULT);
+    hsize_t dims[1] = {values.size()};
+    hid_t   space   = H5Screate_simple(1, dims, nullptr);
+    hid_t   ds = H5Dcreate2(g, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Dclose(ds);
+    H5Sclose(space);
+    H5Gclose(g);
+  }
+
   void TimeSeriesWriter::close()
   {
     if (file_ < 0)

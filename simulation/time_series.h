@@ -29,6 +29,9 @@ namespace floe::simulation
     void close();
     /// Write a string attribute at the root (case file, version, ...).
     void set_attribute(const std::string &name, const std::string &value);
+    /// Write a 1-D array at /group/name (e.g. the final particle state).
+    void write_array(const std::string &group, const std::string &name,
+                     const std::vector<double> &values);
     /// Write a named scalar result at the root (E_c, sigma_c, ...).
     void set_result(const std::string &name, double value);
 

@@ -78,7 +78,38 @@ def main():
     fig.tight_layout()
     out = os.path.join(d, "curve.png")
     fig.savefig(out)
-    print(json.dumps({"plot": out, **results}) if "--json" in sys.argv else f"plot written to {out}")
+    fracture = plot_fracture(d, bending)
+    if "--json" in sys.argv:
+        print(json.dumps({"plot": out, "fracture": fracture, **results}))
+    else:
+        print(f"plot written to {out}" + (f", fracture picture to {fracture}" if fracture else ""))
+
+
+def plot_fracture(d, bending):
+    """Side view of the final specimen, each sphere coloured by its intact
+    bonds (12 in the interior of an undamaged lattice): cracks show as the
+    spheres that lost theirs. Returns the PNG path, or None."""
+    try:
+        import h5py
+
+        with h5py.File(os.path.join(d, "series.h5"), "r") as h:
+            f = h["final"]
+            x, y, z, nb = (f[k][()] for k in ("x", "y", "z", "intact_bonds"))
+    except Exception:
+        return None
+    fig, ax = plt.subplots(figsize=(10, 2.4) if bending else (3.6, 6), dpi=120)
+    # front half only, so the picture shows a section rather than the surface
+    front = y <= (y.min() + y.max()) / 2
+    sc = ax.scatter(x[front], z[front], c=nb[front], s=6, cmap="viridis", vmin=0, vmax=12)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("z (m)")
+    fig.colorbar(sc, ax=ax, label="intact bonds")
+    ax.set_title("final state (front half)")
+    fig.tight_layout()
+    out = os.path.join(d, "fracture.png")
+    fig.savefig(out)
+    return out
 
 
 if __name__ == "__main__":

@@ -44,10 +44,10 @@ namespace floe::particles
     ks_.push_back(ks);
     kb_.push_back(kn / A * I);
     kt_.push_back(ks / A * J);
-    area_.push_back(A);
-    radius_.push_back(R);
-    bend_inertia_.push_back(I);
-    polar_inertia_.push_back(J);
+    inv_area_.push_back(1.0 / A);
+    r_over_i_.push_back(R / I);
+    r_over_j_.push_back(R / J);
+    lever_ratio_.push_back(ri / (ri + rj));
     bn_.push_back(par.normal_strength);
     bs_.push_back(par.shear_strength);
     tan_phi_.push_back(std::tan(par.friction_angle));
@@ -91,13 +91,12 @@ namespace floe::particles
 
   double BondList::sigma(std::size_t b) const
   {
-    return fn_[b] / area_[b] + mb_[b].norm() * radius_[b] / bend_inertia_[b];
+    return fn_[b] * inv_area_[b] + mb_[b].norm() * r_over_i_[b];
   }
 
   double BondList::tau(std::size_t b) const
   {
-    return fs_[b].norm() / area_[b] +
-           std::abs(mt_[b]) * radius_[b] / polar_inertia_[b];
+    return fs_[b].norm() * inv_area_[b] + std::abs(mt_[b]) * r_over_j_[b];
   }
 
   double BondList::strain_energy(std::size_t b) const
@@ -122,7 +121,7 @@ namespace floe::particles
     const double tension_ratio = sig / bn_[b];
     double shear_limit = bs_[b];
     if (mohr_coulomb_[b] && fn_[b] < 0.0)
-      shear_limit += (-fn_[b] / area_[b]) * tan_phi_[b];
+      shear_limit += (-fn_[b] * inv_area_[b]) * tan_phi_[b];
     const double shear_ratio = ta / shear_limit;
     if (tension_ratio <= 1.0 && shear_ratio <= 1.0)
       return false;
@@ -145,9 +144,9 @@ namespace floe::particles
         const std::uint32_t i = i_[b], j = j_[b];
         const Vec3   d   = p.position[j] - p.position[i];
         const double len = d.norm();
-        const Vec3   n   = d / len;
+        const Vec3   n   = d * (1.0 / len);
         // Lever arms to the bond centre, split in the ratio of the radii.
-        const double li = len * p.radius[i] / (p.radius[i] + p.radius[j]);
+        const double li = len * lever_ratio_[b];
         const double lj = len - li;
         const Vec3 v_rel = (p.velocity[j] - lj * p.angular_velocity[j].cross(n)) -
                            (p.velocity[i] + li * p.angular_velocity[i].cross(n));
@@ -164,12 +163,11 @@ namespace floe::particles
         mt_[b] += kt_[b] * dth_n; // twisting moment on i
         mb_[b] += kb_[b] * dth_s; // bending moment on i
 
-        const double sig = fn_[b] / area_[b] +
-                           mb_[b].norm() * radius_[b] / bend_inertia_[b];
-        const double ta  = fs_[b].norm() / area_[b] +
-                           std::abs(mt_[b]) * radius_[b] / polar_inertia_[b];
+        const double sig = fn_[b] * inv_area_[b] + mb_[b].norm() * r_over_i_[b];
+        const double ta  = fs_[b].norm() * inv_area_[b] + std::abs(mt_[b]) * r_over_j_[b];
         BreakMode mode;
-        if (fails(b, sig, ta, mode))
+        // Cheap common case first: far from both strengths.
+        if ((sig > bn_[b] || ta > bs_[b] || mohr_coulomb_[b]) && fails(b, sig, ta, mode))
           {
             const double released = strain_energy(b);
             intact_[b]            = 0;

@@ -111,7 +111,9 @@ namespace floe::particles
     std::vector<std::uint32_t> i_, j_;
     std::vector<std::uint8_t>  intact_;
     std::vector<double> kn_, ks_, kt_, kb_;   // p_n, p_s, twist, bending
-    std::vector<double> area_, radius_, bend_inertia_, polar_inertia_;
+    // Section constants as the step loop uses them (multiplications only):
+    // 1/A, R/I, R/J, 1/b_n, and the lever ratio r_i/(r_i+r_j).
+    std::vector<double> inv_area_, r_over_i_, r_over_j_, lever_ratio_;
     std::vector<double> bn_, bs_, tan_phi_;
     std::vector<std::uint8_t> mohr_coulomb_;
     // Incremental state: normal force (tension +), shear force on i,

@@ -17,6 +17,7 @@ namespace floe::particles
     const std::size_t np = neighbor_.size();
     bond_of_pair_.assign(np, -1);
     xi_.assign(np, Vec3::Zero());
+    active_.assign(np, 0);
     force_j_.assign(np, Vec3::Zero());
     torque_i_.assign(np, Vec3::Zero());
     torque_j_.assign(np, Vec3::Zero());
@@ -49,7 +50,12 @@ namespace floe::particles
                 while (ko < ke && old_neighbor_[ko] < neighbor_[k])
                   ++ko;
                 if (ko < ke && old_neighbor_[ko] == neighbor_[k])
-                  xi_[k] = old_xi_[ko];
+                  {
+                    xi_[k] = old_xi_[ko];
+                    // A carried history means the pair may still touch;
+                    // compute() decides and clears it if not.
+                    active_[k] = old_xi_[ko].squaredNorm() > 0.0;
+                  }
               }
           }
       }

@@ -49,6 +49,8 @@ namespace floe::particles
     std::vector<std::int32_t>  bond_of_pair_;
     std::vector<Vec3>          xi_;
     std::vector<Vec3>          force_j_, torque_i_, torque_j_;
+    /// 1 while the pair touches (its force entries are valid), else 0.
+    std::vector<std::uint8_t>  active_;
     // Transposed incidence: pairs in which a particle is the second member.
     std::vector<std::uint32_t> as_second_start_, as_second_;
     // Scratch for the history merge (kept to avoid reallocation).
@@ -72,19 +74,25 @@ namespace floe::particles
         const double mi     = p.mass(i);
         for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
           {
+            const std::int32_t b = bond_of_pair_[k];
+            if (b >= 0 && bonds.intact(b))
+              continue; // the bond acts; bonded pairs were never active
             const std::uint32_t j = neighbor_[k];
-            const std::int32_t  b = bond_of_pair_[k];
             const Vec3   d      = p.position[j] - xi_pos;
             const double dist2  = d.squaredNorm();
             const double rsum   = ri + p.radius[j];
-            if (dist2 >= rsum * rsum || (b >= 0 && bonds.intact(b)))
+            if (dist2 >= rsum * rsum)
               {
-                xi_[k].setZero();
-                force_j_[k].setZero();
-                torque_i_[k].setZero();
-                torque_j_[k].setZero();
+                // Most candidates (and every bonded pair) stay inactive:
+                // touch their memory only when they have just separated.
+                if (active_[k])
+                  {
+                    active_[k] = 0;
+                    xi_[k].setZero();
+                  }
                 continue;
               }
+            active_[k] = 1;
             ++touching;
             const double dist  = std::sqrt(dist2);
             const Vec3   nrm   = d / dist;
@@ -113,15 +121,19 @@ namespace floe::particles
       {
         Vec3 f = Vec3::Zero(), t = Vec3::Zero();
         for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
-          {
-            f -= force_j_[k];
-            t += torque_i_[k];
-          }
+          if (active_[k])
+            {
+              f -= force_j_[k];
+              t += torque_i_[k];
+            }
         for (std::uint32_t s = as_second_start_[i]; s < as_second_start_[i + 1]; ++s)
           {
             const std::uint32_t k = as_second_[s];
-            f += force_j_[k];
-            t += torque_j_[k];
+            if (active_[k])
+              {
+                f += force_j_[k];
+                t += torque_j_[k];
+              }
           }
         p.force[i] += f;
         p.torque[i] += t;

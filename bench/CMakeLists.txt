@@ -1,1 +1,6 @@
-
+# Benchmarks (not ctest tests): build with
+#   cmake --build BUILD --target floe_bench_throughput
+# and run bench/run_peers.sh (see docs/performance.md).
+add_executable(floe_bench_throughput throughput.cc)
+target_link_libraries(floe_bench_throughput floe_particles floe_contact)
+target_compile_options(floe_bench_throughput PRIVATE -O3 ${FLOE_FAST_FLAGS} -Wall -Wextra)

@@ -43,6 +43,10 @@ namespace floe::particles
       : par(p)
       , k_factor(p.stiffness_scale * p.normal_stiffness_coeff *
                  p.youngs_modulus / (3.0 * (1.0 - 2.0 * p.poissons_ratio)))
+      , tangential_damping_ratio(p.normal_damping > 0.0
+                                   ? p.tangential_damping / p.normal_damping *
+                                       std::sqrt(p.tangential_to_normal)
+                                   : 0.0)
     {}
 
     /// k_n = f_s N_k E r / (3(1-2nu)) (eq 10 times f_s of eq 9). For two
@@ -66,8 +70,11 @@ namespace floe::particles
     {
       const double kn = normal_stiffness(r_eff);
       const double kt = par.tangential_to_normal * kn;
-      const double cn = par.normal_damping * 2.0 * std::sqrt(m_eff * kn);
-      const double ct = par.tangential_damping * 2.0 * std::sqrt(m_eff * kt);
+      const double sqrt_mk = std::sqrt(m_eff * kn);
+      const double cn = par.normal_damping * 2.0 * sqrt_mk;
+      // c_t = C_s 2 sqrt(m k_t) = c_n (C_s/C_n) sqrt(k_t/k_n): one square root
+      const double ct = par.normal_damping > 0.0 ? cn * tangential_damping_ratio
+                                                 : par.tangential_damping * 2.0 * std::sqrt(m_eff * kt);
 
       const double vn = v_rel.dot(n); // > 0 when separating
       const Vec3   vt = v_rel - vn * n;
@@ -123,6 +130,7 @@ namespace floe::particles
   private:
     DesContactParameters par;
     double               k_factor = 0.0;
+    double               tangential_damping_ratio = 0.0; ///< (C_s/C_n) sqrt(S_k/N_k)
   };
 
   /// Effective radius for the DES stiffness of two spheres.

@@ -8,18 +8,7 @@ import os
 import sys
 
 
-def _use_debian_python():
-    """Plots need matplotlib, which tools/install-dependencies.sh installs for
-    Debian's /usr/bin/python3; another python3 first on PATH may lack it."""
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        if os.path.exists("/usr/bin/python3") and os.path.realpath(sys.executable) != os.path.realpath("/usr/bin/python3"):
-            os.execv("/usr/bin/python3", ["/usr/bin/python3"] + sys.argv)
-        raise
-
-
-_use_debian_python()
+import debian_python  # noqa: E402,F401  (re-executes under Debian's python3 if needed)
 
 import matplotlib
 

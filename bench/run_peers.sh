@@ -146,6 +146,10 @@ def fr(c): return floe[c]["particle_steps_per_s"] if c in floe else float("nan")
 g1, g2, b1, b2 = fr(("granular", 1)), fr(("granular", 2)), fr(("bonded", 1)), fr(("bonded", 2))
 print(f"  floe granular : 1 thread {g1/1e6:7.3f}  2 threads {g2/1e6:7.3f} M particle-steps/s  speed-up {g2/g1:.2f}")
 print(f"  floe bonded   : 1 thread {b1/1e6:7.3f}  2 threads {b2/1e6:7.3f} M particle-steps/s  speed-up {b2/b1:.2f}")
+for (case, th), c in sorted(floe.items()):
+    if c["cpu_s"] < 0.9 * th * c["wall_s"]:
+        print(f"  WARNING: floe {case} {th} thread(s): cpu/wall = {c['cpu_s']/c['wall_s']:.2f} in its fastest run;"
+              f" other work held the cores, so this figure is low")
 ratios = {}
 for name, fl in (("lammps_granular", g1), ("liggghts_granular", g1), ("lammps_bonded", b1)):
     p = peers[name]

@@ -116,10 +116,12 @@ namespace floe::simulation
 
   void Simulation::step()
   {
+    // Timer section names stay within std::string's small-buffer size (15
+    // characters) so that entering a section allocates nothing.
     auto &timers = out_->timers;
     if (neighbors_.needs_rebuild(particles_, last_step_max_))
       {
-        dealii::TimerOutput::Scope s(timers, "neighbour search");
+        dealii::TimerOutput::Scope s(timers, "neighbours");
         rebuild_neighbors();
       }
     particles_.clear_forces();
@@ -130,7 +132,7 @@ namespace floe::simulation
       }
     if (par_.has("contact"))
       {
-        dealii::TimerOutput::Scope s(timers, "particle contacts");
+        dealii::TimerOutput::Scope s(timers, "contacts");
         particles::ContactEnergy e;
         contacts_.compute(particles_, bonds_, particle_law_, dt_, &e);
         dissipated_ += e.dissipated;

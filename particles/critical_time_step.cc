@@ -22,6 +22,28 @@ namespace floe::particles
       return s;
     }
 
+    /// Bond axis and lever arms of bond b in the current configuration,
+    /// split in the ratio of the radii as in BondList::compute.
+    struct BondGeometry
+    {
+      std::uint32_t i, j;
+      Vec3          n;
+      double        li, lj;
+    };
+    inline BondGeometry bond_geometry(const ParticleStorage &p, const BondList &bonds,
+                                      std::size_t b)
+    {
+      BondGeometry g;
+      g.i = bonds.first(b);
+      g.j = bonds.second(b);
+      const Vec3   d = p.position[g.j] - p.position[g.i];
+      const double L = d.norm();
+      g.n  = d / L;
+      g.li = L * p.radius[g.i] / (p.radius[g.i] + p.radius[g.j]);
+      g.lj = L - g.li;
+      return g;
+    }
+
     /// Stiffness (or damping) matrix B^T D B of a two-sphere element with
     /// normal, shear, twist and bending constants, in the unknowns
     /// (u_i, theta_i, u_j, theta_j). Kinematics as in the bond update.
@@ -131,11 +153,10 @@ namespace floe::particles
         {
           if (!bonds.intact(b))
             continue;
-          const std::uint32_t i = bonds.first(b), j = bonds.second(b);
-          const Vec3   d  = p.position[j] - p.position[i];
-          const double L  = d.norm();
-          const Vec3   nn = d / L;
-          const double li = L * p.radius[i] / (p.radius[i] + p.radius[j]), lj = L - li;
+          const BondGeometry g = bond_geometry(p, bonds, b);
+          const std::uint32_t i = g.i, j = g.j;
+          const Vec3 &nn = g.n;
+          const double li = g.li, lj = g.lj;
           auto u = [&](std::size_t k, int off) {
             return Vec3(x[6 * k + off] * scale[6 * k + off], x[6 * k + off + 1] * scale[6 * k + off + 1],
                         x[6 * k + off + 2] * scale[6 * k + off + 2]);
@@ -233,11 +254,9 @@ namespace floe::particles
       {
         if (!bonds.intact(b))
           continue;
-        const std::uint32_t i = bonds.first(b), j = bonds.second(b);
-        const Vec3   d  = p.position[j] - p.position[i];
-        const double L  = d.norm();
-        const double li = L * p.radius[i] / (p.radius[i] + p.radius[j]);
-        bond_rows.add(element_matrix(d / L, li, L - li, bonds.kn(b), bonds.ks(b),
+        const BondGeometry g = bond_geometry(p, bonds, b);
+        const std::uint32_t i = g.i, j = g.j;
+        bond_rows.add(element_matrix(g.n, g.li, g.lj, bonds.kn(b), bonds.ks(b),
                                      bonds.k_twist(b), bonds.k_bend(b)), i, j, p);
         ++n_bonds[i];
         ++n_bonds[j];

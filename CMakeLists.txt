@@ -29,6 +29,7 @@ add_subdirectory(contact)
 add_subdirectory(simulation)
 add_subdirectory(calibration)
 add_subdirectory(iso)
+add_subdirectory(analysis)
 add_subdirectory(apps)
 
 enable_testing()

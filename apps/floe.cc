@@ -7,6 +7,10 @@
 #include "structure/parameters.h"
 
 #include "apps/calibrate_command.h"
+#include "apps/field_report.h"
+#include "apps/study_command.h"
+#include "calibration/case_calibration.h"
+#include "calibration/lab_calibration.h"
 #include "apps/iso_command.h"
 
 #include <deal.II/base/mpi.h>
@@ -51,6 +55,16 @@ commands:
                             Scene/Test = none: water tank, floating ice) and report
   lab uniaxial CASE.prm     uniaxial compression test (paper §3.2): E_c, nu, sigma_c
   lab bending CASE.prm      three-point bending test (paper §3.3): E_b, sigma_b
+  analyse CASE.prm          the ice-load analysis of a finished field run (maximum,
+                            mean peak, period from peaks and spectrum, structure
+                            response, measured and ISO 19906 beside); floe run
+                            prints it at the end; writes ice_load_analysis.json
+  study CASE.prm --diameters D1,D2,... | --vary "Section/Entry=v1,v2,..." [--out DIR]
+                            what accuracy costs in time: the field case once per
+                            value (diameters recalibrated through subsection Ice),
+                            one table of particles, steps, wall time, maximum load,
+                            period and errors against the measurement
+                            (DIR/study.md, study.csv; default DIR output/study)
   info CASE.prm             effects, particle and bond counts, critical time step,
                             steps and an estimated wall time, without running
   calibrate --Ec PA --sigma-c PA --sigma-b PA --L M --D M [--mu MU] [--rho-sph RHO]
@@ -101,6 +115,7 @@ Plot it with: python3 tools/plot_lab.py <output directory>
     bool json = false;
     int  threads = -1;
     floe::apps::CalibrateOptions calibrate; ///< calibrate's and measure's options
+    floe::apps::StudyOptions     study;     ///< study's options
   };
 
   Options parse(int argc, char **argv)
@@ -125,6 +140,34 @@ Plot it with: python3 tools/plot_lab.py <output directory>
                 if (eq == std::string::npos)
                   throw std::invalid_argument("--set expects Section/Entry=value, got '" + v + "'");
                 o.overrides.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+              }
+          }
+        else if (a == "--diameters" || a == "--vary" || a == "--out")
+          {
+            if (k + 1 >= argc)
+              throw std::invalid_argument(a + " needs a value");
+            std::string v = argv[++k];
+            if (a == "--out")
+              o.study.directory = v;
+            else
+              {
+                if (a == "--vary")
+                  {
+                    const auto eq = v.find('=');
+                    if (eq == std::string::npos)
+                      throw std::invalid_argument("--vary expects Section/Entry=v1,v2,..., got '" + v + "'");
+                    o.study.entry = v.substr(0, eq);
+                    v = v.substr(eq + 1);
+                  }
+                else
+                  o.study.entry = "Specimen/Particle diameter";
+                // Values are separated by commas, or by ';' when a value
+                // itself is a list (Specimen/Size=5.6, 6, 0.2; 5.6, 12, 0.2).
+                const char sep = v.find(';') != std::string::npos ? ';' : ',';
+                std::stringstream in(v);
+                for (std::string item; std::getline(in, item, sep);)
+                  if (item.find_first_not_of(' ') != std::string::npos)
+                    o.study.values.push_back(item.substr(item.find_first_not_of(' ')));
               }
           }
         else if (floe::apps::calibrate_value_options().count(a))
@@ -156,7 +199,8 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         if (positional.size() != 1)
           throw std::invalid_argument("usage: floe " + o.command + " --name value ... (floe --help)");
       }
-    else if (o.command == "run" || o.command == "info" || o.command == "modes")
+    else if (o.command == "run" || o.command == "info" || o.command == "modes" ||
+             o.command == "analyse" || o.command == "study")
       {
         if (positional.size() != 2)
           throw std::invalid_argument("usage: floe " + o.command + " CASE.prm");
@@ -262,13 +306,36 @@ int main(int argc, char **argv)
                                    floe::apps::is_structure_case(o.file) && !has_scene(o.file)))
         return floe::apps::run_structure_command({o.command, o.file, o.overrides, o.json}, argc,
                                                  argv);
-      if (o.command != "run" && o.command != "lab" && o.command != "info")
+      if (o.command == "study")
+        {
+          floe::apps::StudyOptions so = o.study;
+          so.file = o.file;
+          so.overrides = o.overrides;
+          so.threads = o.threads;
+          if (so.directory.empty())
+            so.directory = "output/study";
+          return floe::apps::study_command(so, argc, argv);
+        }
+      if (o.command != "run" && o.command != "lab" && o.command != "info" &&
+          o.command != "analyse")
         throw std::invalid_argument("unknown command '" + o.command + "' (floe --help)");
 
       std::ostream &info = o.json ? std::cerr : std::cout;
       CaseParameters c = read_case(o.file, o.overrides);
       if (o.threads >= 0)
         c.threads = unsigned(o.threads);
+      if (o.command == "analyse")
+        {
+          if (!floe::apps::is_field_run(c))
+            throw InputError(o.file, "Scene/Effects",
+                             "floe analyse reads a field run: Test = none with a structure");
+          const floe::apps::FieldReport r = floe::apps::analyse_field_run(c);
+          floe::apps::print_field_report(info, r, c);
+          floe::apps::write_field_report(r, c);
+          return 0;
+        }
+      // Subsection Ice: the particle parameters from the ice they stand for.
+      floe::calibration::calibrate_case(c, info, floe::calibration::default_cache_directory());
       // The structure's Trilinos matrices need MPI (one rank).
       std::unique_ptr<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
       if (c.has("structure"))
@@ -313,6 +380,12 @@ int main(int argc, char **argv)
       const LabResult r = sim.run();
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       print_result(info, r, wall, sim);
+      if (floe::apps::is_field_run(c))
+        {
+          const floe::apps::FieldReport fr = floe::apps::analyse_field_run(c);
+          floe::apps::print_field_report(info, fr, c);
+          floe::apps::write_field_report(fr, c);
+        }
       if (o.json)
         std::cout << result_json(r, sim, wall).str() << std::endl;
       return 0;

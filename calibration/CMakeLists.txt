@@ -4,7 +4,8 @@ add_library(floe_calibration
   lab_measurement.cc
   fitted_formulas.cc
   calibration_cache.cc
-  lab_calibration.cc)
+  lab_calibration.cc
+  case_calibration.cc)
 target_include_directories(floe_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(floe_calibration PRIVATE
   FLOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLOE_VERSION="${PROJECT_VERSION}")

@@ -71,6 +71,58 @@ namespace floe::simulation
     prm.leave_subsection();
     structure::declare_parameters(prm); // subsection Structure (effect structure)
 
+    prm.enter_subsection("Ice");
+    prm.declare_entry("Thickness", "0", Double(0),
+                      "Test = none: thickness h of the level-ice sheet (m), surface to "
+                      "surface. The sheet gets the whole number of HCP layers n closest to "
+                      "h = (n - 1) D sqrt(2/3) + D (Specimen/Size z is replaced by the "
+                      "centre span (n - 1) D sqrt(2/3)); also the L of the calibration and "
+                      "the h of the ISO 19906 reference. 0: Specimen/Size as given.");
+    prm.declare_entry("Compressive modulus", "1e9", Double(0),
+                      "E_c of the ice (Pa): the calibration's target.");
+    prm.declare_entry("Compressive strength", "2.3e6", Double(0),
+                      "sigma_c of the ice (Pa): the calibration's target.");
+    prm.declare_entry("Flexural strength", "0.6e6", Double(0),
+                      "sigma_b = sigma_f of the ice (Pa): the calibration's target and "
+                      "the flexural strength of the ISO 19906 cone loads.");
+    prm.declare_entry("Calibration", "none", Selection("none|paper|floe-fit|floe"),
+                      "Where the particle parameters come from. none: Particles and Bonds "
+                      "as written. paper: eqs 27-32 (LS-DYNA's particles). floe-fit: floe's "
+                      "fitted formulas. floe: floe's virtual lab iterated to the targets "
+                      "(cached; docs/calibration.md). Not none: Particles/Young's modulus "
+                      "and the Bonds entries are replaced by the calibration for this "
+                      "Compressive modulus, strengths, Thickness (as L) and Specimen/"
+                      "Particle diameter, and the run prints what it used.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Field reference");
+    prm.declare_entry("Measured maximum load", "0", Double(0),
+                      "Measured maximum global horizontal ice load (N) the run is compared "
+                      "with (paper §5: JZ20-2 175.8 kN); 0: none.");
+    prm.declare_entry("Measured period", "0", Double(0),
+                      "Measured ice-load period (s) (paper §5: JZ20-2 2.43 s); 0: none.");
+    prm.declare_entry("ISO 19906", "none", Selection("none|cone|vertical"),
+                      "ISO 19906 reference printed beside the run's load: cone (Croasdale "
+                      "and Ralston, with the breaking-length load period) or vertical "
+                      "(global crushing p_G h w); docs/iso.md. Uses Ice/Thickness, "
+                      "Ice/Flexural strength, Ice/Compressive modulus, Walls/Friction and "
+                      "the pusher speed.");
+    prm.declare_entry("Waterline diameter", "0", Double(0),
+                      "Structure width w at the waterline (m).");
+    prm.declare_entry("Top diameter", "0", Double(0),
+                      "Cone: neck diameter w_T at the top of the slope (m).");
+    prm.declare_entry("Cone angle", "60", Double(0, 90),
+                      "Cone: slope from the horizontal (degrees).");
+    prm.declare_entry("Crushing coefficient", "2.8e6", Double(0),
+                      "Vertical: ISO 19906 ice strength coefficient C_R (Pa).");
+    prm.declare_entry("Analysis start", "-1", Double(),
+                      "Time (s) from which the ice load is analysed (maximum, peaks, "
+                      "period); negative: from the first contact.");
+    prm.declare_entry("Smoothing window", "0.1", Double(0),
+                      "Moving-average window (s) before picking the load peaks; it removes "
+                      "single-particle chatter, not the failure cycles.");
+    prm.leave_subsection();
+
     prm.enter_subsection("Specimen");
     prm.declare_entry("Float", "false", Bool(),
                       "Test = none with hydrostatic water: move the ice block vertically to "
@@ -452,6 +504,53 @@ namespace floe::simulation
           }
         require(c.sph.eos.sound_speed > 0, c, "SPH/Sound speed", "must be positive (m/s)");
       }
+    prm.enter_subsection("Ice");
+    c.ice_thickness = prm.get_double("Thickness");
+    c.ice_properties.compressive_modulus = prm.get_double("Compressive modulus");
+    c.ice_properties.compressive_strength = prm.get_double("Compressive strength");
+    c.ice_properties.flexural_strength = prm.get_double("Flexural strength");
+    c.ice_calibration = prm.get("Calibration");
+    prm.leave_subsection();
+    prm.enter_subsection("Field reference");
+    c.field.measured_maximum_load = prm.get_double("Measured maximum load");
+    c.field.measured_period = prm.get_double("Measured period");
+    c.field.iso = prm.get("ISO 19906");
+    c.field.waterline_diameter = prm.get_double("Waterline diameter");
+    c.field.top_diameter = prm.get_double("Top diameter");
+    c.field.cone_angle = prm.get_double("Cone angle");
+    c.field.crushing_coefficient = prm.get_double("Crushing coefficient");
+    c.field.analysis_start = prm.get_double("Analysis start");
+    c.field.smoothing_window = prm.get_double("Smoothing window");
+    prm.leave_subsection();
+    if (c.ice_thickness > 0)
+      {
+        require(!c.is_lab(), c, "Ice/Thickness",
+                "a level-ice sheet needs Scene/Test = none (0 keeps the lab specimen's Size)");
+        const double layer = c.diameter * std::sqrt(2.0 / 3.0);
+        const double n = std::round((c.ice_thickness - c.diameter) / layer) + 1.0;
+        require(n >= 1 && std::abs((n - 1) * layer + c.diameter - c.ice_thickness) <=
+                            0.25 * layer, c, "Ice/Thickness",
+                "h = " + std::to_string(c.ice_thickness) + " m is not close to a whole number "
+                "of HCP layers of D = " + std::to_string(c.diameter) +
+                " m (h = (n - 1) D sqrt(2/3) + D); choose D or h so that it is");
+        // The centres span (n - 1) layers; a part-per-million margin keeps
+        // the last layer inside the filled box against round-off.
+        c.size[2] = (n - 1) * layer * (1 + 1e-6) + 1e-9;
+        c.sheet_layers = unsigned(n);
+      }
+    if (c.field.iso != "none")
+      {
+        require(c.field.waterline_diameter > 0, c, "Field reference/Waterline diameter",
+                "the ISO 19906 reference needs the structure's waterline width (m)");
+        require(c.ice_thickness > 0, c, "Ice/Thickness",
+                "the ISO 19906 reference needs the ice thickness (m)");
+        if (c.field.iso == "cone")
+          require(c.field.top_diameter < c.field.waterline_diameter, c,
+                  "Field reference/Top diameter", "must be below the waterline diameter (m)");
+      }
+    if (c.ice_calibration != "none")
+      require(c.ice_thickness > 0, c, "Ice/Thickness",
+              "the calibration of a sheet needs its thickness (its L)");
     prm.enter_subsection("Coupling");
     c.coupling_substeps = unsigned(prm.get_integer("Substeps"));
     c.moment_point      = read_vector(prm, "Moment point");

@@ -5,6 +5,7 @@
 #include "structure/parameters.h"
 
 #include "particles/bond_list.h"
+#include "particles/calibration_formulas.h"
 #include "particles/des_contact_law.h"
 #include "particles/hydrostatic_water.h"
 #include "particles/sph.h"
@@ -94,6 +95,22 @@ namespace floe::simulation
     unsigned int          coupling_substeps = 1; ///< k particle steps per structure step
     std::array<double, 3> moment_point{{0, 0, 0}}; ///< ice-load moments about it (m)
     bool                  ice_load_csv = false;    ///< also write ice_load.csv
+
+    // Ice: the sea ice the sheet stands for (calibration targets, ISO inputs)
+    double ice_thickness = 0.0;      ///< h (m); 0: Specimen/Size as given
+    unsigned int sheet_layers = 0;   ///< HCP layers of the sheet (Ice/Thickness > 0)
+    particles::IceProperties ice_properties;
+    std::string ice_calibration = "none"; ///< none|paper|floe-fit|floe
+
+    // Field reference: what a field run is compared with (paper §5, ISO 19906)
+    struct FieldReference
+    {
+      double measured_maximum_load = 0, measured_period = 0; ///< N, s; 0: none
+      std::string iso = "none";                              ///< none|cone|vertical
+      double waterline_diameter = 0, top_diameter = 0, cone_angle = 60; ///< m, m, deg
+      double crushing_coefficient = 2.8e6;                   ///< C_R (Pa)
+      double analysis_start = -1, smoothing_window = 0.1;    ///< s
+    } field;
 
     bool is_lab() const { return test != LabTest::none; }
     /// Any SPH: the DS parts ("sph") or SPH water.

@@ -584,9 +584,20 @@ namespace floe::simulation
     const double eta   = rate > 0 ? (t_end - time_) / dt_ / rate : 0.0;
     std::ostringstream s;
     s << std::fixed << std::setprecision(4) << "  t = " << time_ << " s, "
-      << step_ << " steps, " << std::setprecision(0) << rate << " steps/s, load "
-      << std::setprecision(2) << (load_.empty() ? 0.0 : load_.back()) / 1e3 << " kN (peak "
-      << peak_load_ / 1e3 << "), broken bonds " << (bonds_.n_bonds() - bonds_.n_intact())
+      << step_ << " steps, " << std::setprecision(0) << rate << " steps/s, ";
+    if (structure_)
+      {
+        // A field run: the ice load on the structure now (all contact groups).
+        Vec3 f = Vec3::Zero();
+        for (const auto &c : couplings_)
+          f += c->force();
+        s << "ice load H " << std::setprecision(2) << std::hypot(f.x(), f.y()) / 1e3 << " kN, V "
+          << f.z() / 1e3 << " kN";
+      }
+    else
+      s << "load " << std::setprecision(2) << (load_.empty() ? 0.0 : load_.back()) / 1e3
+        << " kN (peak " << peak_load_ / 1e3 << ")";
+    s << ", broken bonds " << (bonds_.n_bonds() - bonds_.n_intact())
       << (par_.is_lab() ? ", displacement " : ", time ") << std::setprecision(1) << 100 * frac
       << "% of max, ETA <= "
       << std::setprecision(0) << eta << " s";

@@ -1,0 +1,57 @@
+// What a field run (a sheet against a structure) says, beside what it is
+// compared with: the ice load's maximum, mean peak and period (analysis/),
+// the measured values and the ISO 19906 loads (iso/) of subsection Field
+// reference, the structure's response at its monitor points. Printed at the
+// end of `floe run` and by `floe analyse CASE`, written as
+// ice_load_analysis.json and ice_load_spectrum.csv beside series.h5.
+#pragma once
+
+#include "analysis/ice_load_analysis.h"
+#include "simulation/parameters.h"
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace floe::apps
+{
+  struct MonitorResponse
+  {
+    std::string name;
+    double max_displacement = 0; ///< largest |u| along the drift (m)
+    double max_acceleration = 0; ///< largest |d2u/dt2| along the drift, central differences (m/s^2)
+  };
+
+  struct FieldReport
+  {
+    std::string series_file;
+    double drift[3] = {1, 0, 0};          ///< unit ice-drift direction (the pusher's)
+    analysis::LoadAnalysis horizontal;    ///< the ice load along the drift, all groups
+    double max_downward = 0;              ///< largest -Fz (N): the ice riding up presses down
+    double max_upward = 0;                ///< largest +Fz (N)
+    double max_moment = 0;                ///< largest |M| about Coupling/Moment point (N m)
+    double broken_tension = 0, broken_shear = 0; ///< bonds broken by the end
+    std::vector<MonitorResponse> monitors;
+    // ISO 19906 (Field reference/ISO 19906)
+    double iso_croasdale_H = 0, iso_croasdale_V = 0, iso_ralston_H = 0, iso_ralston_V = 0;
+    double iso_crushing = 0;
+    double iso_period_beam = 0, iso_period_K_low = 0, iso_period_K_high = 0;
+  };
+
+  /// Read c's output series.h5 and analyse it. Throws std::runtime_error when
+  /// the file or the ice-load columns are missing.
+  FieldReport analyse_field_run(const simulation::CaseParameters &c);
+
+  /// The summary table (floe, measured with the error, ISO).
+  void print_field_report(std::ostream &out, const FieldReport &r,
+                          const simulation::CaseParameters &c);
+
+  /// ice_load_analysis.json and ice_load_spectrum.csv in the output folder.
+  void write_field_report(const FieldReport &r, const simulation::CaseParameters &c);
+
+  /// Whether the case is a field run (a free scene with a structure).
+  inline bool is_field_run(const simulation::CaseParameters &c)
+  {
+    return !c.is_lab() && c.has("structure");
+  }
+} // namespace floe::apps

@@ -1,0 +1,110 @@
+#!/usr/bin/env python3
+"""Plot a floe field run (an ice sheet against a structure): the ice-load
+history along the drift with its peaks, the measured maximum and period
+drawn on it, and its amplitude spectrum; from <dir>/series.h5 and the
+analysis floe wrote beside it (<dir>/ice_load_analysis.json,
+<dir>/ice_load_spectrum.csv; `floe analyse CASE` rewrites them).
+Writes <dir>/ice_load.png and <dir>/ice_load_spectrum.png.
+Usage: plot_ice_load.py OUTPUT_DIR [--title T]"""
+import csv
+import json
+import os
+import sys
+
+import debian_python  # noqa: E402,F401  (re-executes under Debian's python3 if needed)
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load_history(d, analysis):
+    """Time and the summed ice load along the drift (kN), vertical (kN)."""
+    import h5py
+
+    with h5py.File(os.path.join(d, "series.h5"), "r") as h:
+        s = h["series"]
+        t = s["time"][()]
+        groups = sorted({k[:-3] for k in s.keys() if k.endswith("_Fx")})
+        fx = sum(s[g + "_Fx"][()] for g in groups)
+        fy = sum(s[g + "_Fy"][()] for g in groups)
+        fz = sum(s[g + "_Fz"][()] for g in groups)
+    drift = [float(x) for x in analysis.get("drift", [1.0, 0.0, 0.0])]
+    along = (fx * drift[0] + fy * drift[1] + fz * drift[2]) / 1e3
+    return t, along, fz / 1e3, groups
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    d = sys.argv[1]
+    title = sys.argv[sys.argv.index("--title") + 1] if "--title" in sys.argv else None
+    path = os.path.join(d, "ice_load_analysis.json")
+    if not os.path.exists(path):
+        sys.exit(f"plot_ice_load: {path} not found; run floe run (or floe analyse) on the case first")
+    with open(path) as f:
+        a = json.load(f)
+    t, along, fz, groups = load_history(d, a)
+
+    fig, ax = plt.subplots(figsize=(8.0, 4.4), dpi=120)
+    ax.plot(t, along, lw=0.5, color="0.55", label="floe: horizontal (" + " + ".join(groups) + ")")
+    ax.plot(t, -fz, lw=0.5, color="tab:green", alpha=0.6, label="floe: vertical (downward)")
+    peaks = [a["peaks"][k] for k in sorted(a["peaks"], key=int)]
+    if peaks:
+        ax.plot([p["time_s"] for p in peaks], [p["load_N"] / 1e3 for p in peaks], "v",
+                color="tab:red", label=f"load peaks (mean {a['mean_peak_N'] / 1e3:.1f} kN)")
+    ax.axhline(a["max_load_N"] / 1e3, color="tab:red", lw=0.8, ls=":",
+               label=f"floe maximum {a['max_load_N'] / 1e3:.1f} kN")
+    if a.get("measured_max_load_N", 0) > 0:
+        ax.axhline(a["measured_max_load_N"] / 1e3, color="k", lw=1.0, ls="--",
+                   label=f"measured maximum {a['measured_max_load_N'] / 1e3:.1f} kN")
+    T = a.get("measured_period_s", 0)
+    if T > 0 and peaks:
+        # The measured period as a ruler of ticks from the first load peak.
+        t0 = peaks[0]["time_s"]
+        k = 0
+        while t0 + k * T <= t[-1]:
+            ax.axvline(t0 + k * T, color="k", lw=0.6, ls=":", alpha=0.7,
+                       label=f"measured period {T:.2f} s" if k == 0 else None)
+            k += 1
+    if a.get("iso") == "cone":
+        ax.axhline(a["iso_croasdale_H_N"] / 1e3, color="tab:purple", lw=0.8, ls="-.",
+                   label=f"ISO 19906 Croasdale {a['iso_croasdale_H_N'] / 1e3:.0f} kN")
+    if a.get("iso") == "vertical":
+        ax.axhline(a["iso_crushing_N"] / 1e3, color="tab:purple", lw=0.8, ls="-.",
+                   label=f"ISO 19906 crushing {a['iso_crushing_N'] / 1e3:.0f} kN")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("ice load (kN)")
+    periods = f"period {a['period_peaks_s']:.2f} s (peaks), {a['period_spectrum_s']:.2f} s (spectrum)"
+    ax.set_title(title or f"{os.path.basename(os.path.normpath(d))}: {periods}", fontsize=10)
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "ice_load.png"))
+    plt.close(fig)
+
+    with open(os.path.join(d, "ice_load_spectrum.csv")) as f:
+        rows = list(csv.DictReader(f))
+    fr = [float(r["frequency_Hz"]) for r in rows]
+    am = [float(r["amplitude_N"]) / 1e3 for r in rows]
+    fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
+    ax.plot(fr, am, color="tab:blue", lw=1.0, label="floe (Hann window, from the first contact)")
+    if a["period_spectrum_s"] > 0:
+        ax.axvline(1.0 / a["period_spectrum_s"], color="tab:blue", ls=":",
+                   label=f"floe dominant {1.0 / a['period_spectrum_s']:.3f} Hz")
+    if T > 0:
+        ax.axvline(1.0 / T, color="k", ls="--", label=f"measured {1.0 / T:.3f} Hz ({T:.2f} s)")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("amplitude (kN)")
+    ax.set_title("ice-load amplitude spectrum", fontsize=10)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "ice_load_spectrum.png"))
+    plt.close(fig)
+    print(f"plot_ice_load: wrote {d}/ice_load.png and {d}/ice_load_spectrum.png")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Plot a `floe study` (what accuracy costs in time): maximum ice load and
+period against the varied value, with the measurement and its +-25% band,
+and the wall time of each run; from DIR/study.csv, written to DIR/study.png.
+Usage: plot_study.py STUDY_DIR [--title T]"""
+import csv
+import os
+import sys
+
+import debian_python  # noqa: E402,F401  (re-executes under Debian's python3 if needed)
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main():
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    d = sys.argv[1]
+    title = sys.argv[sys.argv.index("--title") + 1] if "--title" in sys.argv else None
+    path = os.path.join(d, "study.csv")
+    if not os.path.exists(path):
+        sys.exit(f"plot_study: {path} not found; run floe study first")
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    by_diameter = all(abs(float(r["diameter_m"]) - float(r["value"])) < 1e-12
+                      for r in rows if r["value"].replace(".", "", 1).replace("e-", "", 1).isdigit())
+    x = list(range(len(rows)))
+    labels = [f"{float(r['diameter_m']) * 1e3:.1f} mm" if by_diameter else r["value"] for r in rows]
+    P = float(rows[0]["measured_max_load_N"]) / 1e3
+    T = float(rows[0]["measured_period_s"])
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=120)
+    ax = axes[0]
+    ax.plot(x, [float(r["max_load_N"]) / 1e3 for r in rows], "o-", label="floe maximum")
+    ax.plot(x, [float(r["mean_peak_N"]) / 1e3 for r in rows], "s--", label="floe mean peak")
+    if P > 0:
+        ax.axhline(P, color="k", ls="--", label=f"measured {P:.1f} kN")
+        ax.axhspan(0.75 * P, 1.25 * P, color="k", alpha=0.08, label="+-25%")
+    ax.set_ylabel("ice load (kN)")
+    ax = axes[1]
+    ax.plot(x, [float(r["period_peaks_s"]) for r in rows], "o-", label="floe, peaks")
+    ax.plot(x, [float(r["period_spectrum_s"]) for r in rows], "s--", label="floe, spectrum")
+    if T > 0:
+        ax.axhline(T, color="k", ls="--", label=f"measured {T:.2f} s")
+        ax.axhspan(0.75 * T, 1.25 * T, color="k", alpha=0.08, label="+-25%")
+    ax.set_ylabel("load period (s)")
+    ax = axes[2]
+    ax.bar(x, [float(r["wall_s"]) / 60 for r in rows], color="tab:gray")
+    for k, r in enumerate(rows):
+        ax.text(k, float(r["wall_s"]) / 60, f"{int(r['particles'])} p", ha="center", va="bottom",
+                fontsize=7)
+    ax.set_ylabel("wall time (min)")
+    for ax in axes:
+        ax.set_xticks(x)
+        ax.set_xticklabels(labels, fontsize=8, rotation=20)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[1].legend(fontsize=7)
+    fig.suptitle(title or f"floe study: {os.path.basename(os.path.normpath(d))}", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "study.png"))
+    print(f"plot_study: wrote {d}/study.png")
+
+
+if __name__ == "__main__":
+    main()

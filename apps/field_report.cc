@@ -164,9 +164,16 @@ namespace floe::apps
     row("maximum", h.maximum / 1e3, "kN", P / 1e3);
     row("mean of the peaks", h.mean_peak / 1e3, "kN", 0);
     row("time average", h.mean / 1e3, "kN", 0);
-    row("period from the peaks", h.period_from_peaks, "s", T);
-    row("period from the spectrum", h.period_from_spectrum, "s", T);
-    out << "  period scatter (std/mean) " << 100 * h.period_scatter << "%\n";
+    if (h.peaks.size() >= 3)
+      {
+        row("period from the peaks", h.period_from_peaks, "s", T);
+        row("period from the spectrum", h.period_from_spectrum, "s", T);
+        out << "  period scatter (std/mean) " << 100 * h.period_scatter << "%\n";
+      }
+    else
+      out << "  period: not periodic (" << h.peaks.size()
+          << " load peak(s); a period needs at least 3)" << (T > 0 ? "; measured " : "")
+          << (T > 0 ? std::to_string(T) + " s" : "") << "\n";
     out << "  vertical: down " << r.max_downward / 1e3 << " kN, up " << r.max_upward / 1e3
         << " kN; moment " << r.max_moment / 1e3 << " kN m\n";
     out << "  broken bonds: " << r.broken_tension << " tension, " << r.broken_shear << " shear\n";

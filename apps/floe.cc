@@ -64,7 +64,9 @@ commands:
                             value (diameters recalibrated through subsection Ice),
                             one table of particles, steps, wall time, maximum load,
                             period and errors against the measurement
-                            (DIR/study.md, study.csv; default DIR output/study)
+                            (DIR/study.md, study.csv; default DIR output/study);
+                            entries that change together are joined by '&', values
+                            that are lists separated by ';' (docs/validation.md)
   info CASE.prm             effects, particle and bond counts, critical time step,
                             steps and an estimated wall time, without running
   calibrate --Ec PA --sigma-c PA --sigma-b PA --L M --D M [--mu MU] [--rho-sph RHO]
@@ -261,7 +263,9 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         << r.fit_r2 << ")\n"
         << "  flexural strength        = " << r.flexural_strength / 1e6 << " MPa at deflection "
         << r.displacement_at_peak * 1e3 << " mm\n";
-    o << "  peak load " << r.peak_load / 1e3 << " kN; " << sim.step_number() << " steps in "
+    if (r.test != LabTest::none)
+      o << "  peak load " << r.peak_load / 1e3 << " kN;";
+    o << "  " << sim.step_number() << " steps in "
       << wall << " s (" << sim.report().n_particles * double(sim.step_number()) / wall / 1e6
       << " M particle-steps/s)\n";
   }

@@ -38,6 +38,18 @@ namespace floe::apps
       return s.str();
     }
 
+    std::vector<std::string> split_and(const std::string &s)
+    {
+      std::vector<std::string> out;
+      std::stringstream in(s);
+      for (std::string item; std::getline(in, item, '&');)
+        {
+          const auto a = item.find_first_not_of(' '), b = item.find_last_not_of(' ');
+          out.push_back(a == std::string::npos ? std::string() : item.substr(a, b - a + 1));
+        }
+      return out;
+    }
+
     std::string label(const std::string &value)
     {
       std::string s;
@@ -60,7 +72,16 @@ namespace floe::apps
     for (const std::string &value : o.values)
       {
         auto overrides = o.overrides;
-        overrides.emplace_back(o.entry, value);
+        // Several entries change together when the entry and each value are
+        // lists joined by '&' (the sheet's Size with its centred Position).
+        const auto entries = split_and(o.entry), parts = split_and(value);
+        if (entries.size() != parts.size())
+          throw std::invalid_argument("floe study: '" + value + "' has " +
+                                      std::to_string(parts.size()) + " part(s) for the " +
+                                      std::to_string(entries.size()) + " entries '" + o.entry +
+                                      "' (join both with '&')");
+        for (std::size_t k = 0; k < entries.size(); ++k)
+          overrides.emplace_back(entries[k], parts[k]);
         overrides.emplace_back("Output/Directory", o.directory + "/" + label(value));
         CaseParameters c = read_case(o.file, overrides);
         if (o.threads >= 0)

@@ -16,8 +16,10 @@ namespace floe::apps
   {
     std::string file;                                          ///< the case
     std::vector<std::pair<std::string, std::string>> overrides; ///< --set, every run
-    std::string entry;                 ///< the varied entry ("Specimen/Particle diameter")
-    std::vector<std::string> values;   ///< its values, one run each
+    /// The varied entry ("Specimen/Particle diameter"), or several joined by
+    /// '&' that change together ("Specimen/Size & Specimen/Position").
+    std::string entry;
+    std::vector<std::string> values;   ///< its values (parts joined by '&'), one run each
     std::string directory;             ///< where the runs and the table go
     int threads = -1;
   };

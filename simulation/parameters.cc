@@ -459,10 +459,6 @@ namespace floe::simulation
 
     // Values the patterns cannot check.
     require(c.diameter > 0, c, "Specimen/Particle diameter", "must be positive");
-    for (int d = 0; d < 3; ++d)
-      require(c.size[d] >= c.diameter, c, "Specimen/Size",
-              "every side must be at least one particle diameter (" +
-                std::to_string(c.diameter) + " m)");
     require(c.dem_density > 0, c, "Particles/DEM density", "must be positive (kg/m^3)");
     require(c.particle_contact.youngs_modulus > 0, c, "Particles/Young's modulus",
             "must be positive (Pa)");
@@ -538,6 +534,11 @@ namespace floe::simulation
         c.size[2] = (n - 1) * layer * (1 + 1e-6) + 1e-9;
         c.sheet_layers = unsigned(n);
       }
+    // After Ice/Thickness, which replaces the height of a sheet.
+    for (int d = 0; d < 3; ++d)
+      require(c.size[d] >= c.diameter || (d == 2 && c.sheet_layers > 0), c, "Specimen/Size",
+              "every side must be at least one particle diameter (" +
+                std::to_string(c.diameter) + " m)");
     if (c.field.iso != "none")
       {
         require(c.field.waterline_diameter > 0, c, "Field reference/Waterline diameter",

@@ -215,6 +215,10 @@ namespace floe::simulation
       return;
     structure_ = std::make_unique<structure::Structure>(par_.structure);
     structure_->setup();
+    // A deforming structure reports its lowest natural frequencies at the
+    // start (issue "Field cases": the response is read against them).
+    if (structure_->model() != structure::Model::rigid && structure_->modes().frequencies.size() < 2)
+      structure_->compute_modes(2);
     // The surfaces' broad phase shares the particles' skin.
     for (const std::string &g : par_.structure.contact_groups)
       couplings_.push_back(std::make_unique<contact::SurfaceCoupling>(
@@ -327,6 +331,23 @@ namespace floe::simulation
     if (hydrostatic_)
       o << "\n  hydrostatic water: level " << par_.water.level << " m, rho_w "
         << par_.water.density << " kg/m^3";
+    if (structure_)
+      {
+        const auto model = structure_->model();
+        o << "\n  structure: "
+          << (model == structure::Model::rigid ? "rigid" : model == structure::Model::elastic ? "elastic" : "modal")
+          << ", " << structure_->n_dofs() << " dofs, contact groups";
+        for (const auto &c : couplings_)
+          o << ' ' << c->name();
+        const auto &f = structure_->modes().frequencies;
+        if (!f.empty())
+          {
+            o << "; natural frequencies";
+            for (std::size_t k = 0; k < std::min<std::size_t>(f.size(), 3); ++k)
+              o << ' ' << f[k];
+            o << " Hz";
+          }
+      }
     o
       << "\n  at most " << report_.steps_bound << " steps to "
       << report_.end_time_bound << " s\n";

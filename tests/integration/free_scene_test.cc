@@ -69,3 +69,47 @@ TEST(FreeScene, PusherRampsToTheIceVelocity)
   EXPECT_NEAR(w.displacement.x(), 0.4 * (t - 0.05), 1e-3 * 0.4 * t);
   EXPECT_GT(w.reaction.norm(), 0.0) << "the pusher must be driving the block";
 }
+
+TEST(FreeScene, IceThicknessGivesWholeHcpLayers)
+{
+  // Ice/Thickness h sets the sheet's layer count n from
+  // h = (n - 1) D sqrt(2/3) + D: the paper's Table 5 diameters for
+  // h = 320 mm give 3, 4, 5 and 6 layers. The built sheet's surface-to-
+  // surface height is then (n - 1) D sqrt(2/3) + D (HCP geometry, to 1e-9 m).
+  const std::vector<std::pair<double, unsigned>> table5 = {
+    {0.1216, 3}, {0.0928, 4}, {0.075, 5}, {0.063, 6}};
+  for (const auto &[D, layers] : table5)
+    {
+      TempDir dir("thickness");
+      const CaseParameters c = read_case(source_dir + "/cases/floating-block/case.prm",
+                                         {{"Ice/Thickness", "0.32"},
+                                          {"Specimen/Particle diameter", std::to_string(D)},
+                                          {"Specimen/Size", "1.0, 1.0, 0.5"},
+                                          {"Output/Directory", dir.path()},
+                                          {"Output/Progress", "false"}});
+      EXPECT_EQ(c.sheet_layers, layers) << "D = " << D;
+      std::ostringstream info;
+      Simulation sim(c, info);
+      sim.setup();
+      const auto &p = sim.particles();
+      double lo = 1e300, hi = -1e300;
+      for (std::size_t i = 0; i < p.n_particles(); ++i)
+        {
+          lo = std::min(lo, p.position[i].z() - p.radius[i]);
+          hi = std::max(hi, p.position[i].z() + p.radius[i]);
+        }
+      EXPECT_NEAR(hi - lo, (layers - 1) * D * std::sqrt(2.0 / 3.0) + D, 1e-9) << "D = " << D;
+      EXPECT_NEAR(hi - lo, 0.32, 0.01 * 0.32) << "D = " << D; // Table 5's D fit h within 1%
+    }
+  // A thickness between two layer counts is refused, naming the entry.
+  try
+    {
+      read_case(source_dir + "/cases/floating-block/case.prm",
+                {{"Ice/Thickness", "0.27"}, {"Specimen/Particle diameter", "0.1216"}});
+      ADD_FAILURE() << "h = 0.27 m with D = 0.1216 m was accepted";
+    }
+  catch (const floe::simulation::InputError &e)
+    {
+      EXPECT_NE(std::string(e.what()).find("Ice/Thickness"), std::string::npos) << e.what();
+    }
+}

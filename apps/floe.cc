@@ -86,6 +86,8 @@ options:
   --set Section/Entry=value override one parameter of the case (repeatable),
                             e.g. --set "Bonds/Normal strength=0.5e6"
   --threads N               OpenMP threads (overrides Scene/Threads)
+  --restart                 floe run: continue from the case's last checkpoint
+                            (subsection Checkpoint) and its output files
   --json                    print the numbers as one JSON object on stdout
                             (human-readable text then goes to stderr)
 
@@ -99,6 +101,7 @@ Plot it with: python3 tools/plot_lab.py <output directory>
     std::string command, sub, file;
     std::vector<std::pair<std::string, std::string>> overrides;
     bool json = false;
+    bool restart = false; ///< floe run CASE --restart
     int  threads = -1;
     floe::apps::CalibrateOptions calibrate; ///< calibrate's and measure's options
   };
@@ -112,6 +115,8 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         const std::string a = argv[k];
         if (a == "--json")
           o.json = true;
+        else if (a == "--restart")
+          o.restart = true;
         else if (a == "--set" || a == "--threads")
           {
             if (k + 1 >= argc)
@@ -258,12 +263,18 @@ int main(int argc, char **argv)
         }
       // A structure-only case (no subsection Scene) runs the structure's own
       // driver; a scene with particles and a structure runs the coupled loop.
-      if (o.command == "modes" || ((o.command == "run" || o.command == "info") &&
-                                   floe::apps::is_structure_case(o.file) && !has_scene(o.file)))
+      const bool structure_only = (o.command == "run" || o.command == "info") &&
+                                  floe::apps::is_structure_case(o.file) && !has_scene(o.file);
+      if (structure_only && o.restart)
+        throw std::invalid_argument("--restart: a structure-only case (no subsection Scene) "
+                                    "writes no checkpoints; run it without --restart");
+      if (o.command == "modes" || structure_only)
         return floe::apps::run_structure_command({o.command, o.file, o.overrides, o.json}, argc,
                                                  argv);
       if (o.command != "run" && o.command != "lab" && o.command != "info")
         throw std::invalid_argument("unknown command '" + o.command + "' (floe --help)");
+      if (o.restart && o.command != "run")
+        throw std::invalid_argument("--restart continues a run: floe run CASE.prm --restart");
 
       std::ostream &info = o.json ? std::cerr : std::cout;
       CaseParameters c = read_case(o.file, o.overrides);
@@ -288,6 +299,8 @@ int main(int argc, char **argv)
 
       Simulation sim(c, info);
       sim.setup();
+      if (o.restart)
+        sim.restore_checkpoint(); // refused before the run if it cannot be
       sim.print_report(info);
       if (o.command == "info")
         {

@@ -39,11 +39,11 @@ namespace floe::contact
     return false;
   }
 
-  void SurfaceContact::build_grid(double r_max)
+  void SurfaceContact::build_grid(double r_max, const std::vector<Vec3> &position)
   {
     const double grow = r_max + skin_;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-    for (const Vec3 &x : surface_.position)
+    for (const Vec3 &x : position)
       {
         lo = lo.cwiseMin(x);
         hi = hi.cwiseMax(x);
@@ -62,11 +62,11 @@ namespace floe::contact
     // Two passes (count, fill) over the cells each grown triangle box touches.
     const auto for_cells = [&](std::size_t t, auto &&visit) {
       const auto &tri = surface_.triangles[t];
-      Vec3 a = surface_.position[tri[0]], b = a;
+      Vec3 a = position[tri[0]], b = a;
       for (int k = 1; k < 3; ++k)
         {
-          a = a.cwiseMin(surface_.position[tri[k]]);
-          b = b.cwiseMax(surface_.position[tri[k]]);
+          a = a.cwiseMin(position[tri[k]]);
+          b = b.cwiseMax(position[tri[k]]);
         }
       a.array() -= grow;
       b.array() += grow;
@@ -91,7 +91,8 @@ namespace floe::contact
     for (std::size_t t = 0; t < surface_.n_triangles(); ++t)
       for_cells(t, [&](std::size_t c) { cell_triangles_[fill[c]++] = std::uint32_t(t); });
 
-    built_position_ = surface_.position;
+    if (&position != &built_position_)
+      built_position_ = position;
     built_r_max_    = r_max;
     ++n_builds_;
   }
@@ -200,7 +201,7 @@ namespace floe::contact
     for (std::size_t i = 0; i < n; ++i)
       r_max = std::max(r_max, p.radius[i]);
     if (needs_rebuild(r_max))
-      build_grid(r_max);
+      build_grid(r_max, surface_.position);
     if (history_.size() != n)
       {
         history_.assign(n, {});
@@ -322,5 +323,82 @@ namespace floe::contact
     for (std::size_t t = 0; t < p.size(); ++t)
       p[t] /= surface_.area(t);
     return p;
+  }
+
+  void SurfaceContact::save(particles::StateWriter &w, const std::string &prefix) const
+  {
+    // The tangential springs: n particles x max_contacts slots.
+    const std::size_t n = history_.size(), m = max_contacts;
+    std::vector<double>       normal(3 * n * m), xi(3 * n * m);
+    std::vector<std::uint8_t> used(n * m);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t s = 0; s < m; ++s)
+        {
+          for (int d = 0; d < 3; ++d)
+            {
+              normal[3 * (i * m + s) + d] = history_[i][s].normal[d];
+              xi[3 * (i * m + s) + d]     = history_[i][s].xi[d];
+            }
+          used[i * m + s] = history_[i][s].used;
+        }
+    w.put_doubles(prefix + "/history_normal", normal.data(), n * m, 3);
+    w.put_doubles(prefix + "/history_xi", xi.data(), n * m, 3);
+    w.put(prefix + "/history_used", used);
+    // The broad-phase grid is rebuilt from the positions it was built at, so
+    // that it is rebuilt again on the same steps and holds the same cells.
+    w.put(prefix + "/grid_position", built_position_);
+    w.put(prefix + "/grid_r_max", built_r_max_);
+    w.put_count(prefix + "/n_grid_builds", n_builds_);
+    // Results of the last compute() that record() reads (the ice load).
+    w.put(prefix + "/resultant", std::vector<Vec3>{resultant_, moment_origin_});
+    w.put(prefix + "/max_overlap", max_overlap_);
+    w.put_count(prefix + "/deepest", deepest_);
+    w.put_count(prefix + "/n_contacts", n_contacts_);
+    w.put_count(prefix + "/n_dropped", n_dropped_);
+  }
+
+  void SurfaceContact::restore(const particles::StateReader &r, const std::string &prefix,
+                               std::size_t n_particles)
+  {
+    const std::size_t n = n_particles, m = max_contacts;
+    std::vector<double> normal(3 * n * m), xi(3 * n * m);
+    std::vector<std::uint8_t> used;
+    r.get(prefix + "/history_used", used, n * m);
+    r.get_doubles(prefix + "/history_normal", normal.data(), n * m, 3);
+    r.get_doubles(prefix + "/history_xi", xi.data(), n * m, 3);
+    history_.assign(n, {});
+    contacts_.resize(n);
+    n_contacts_of_.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t s = 0; s < m; ++s)
+        {
+          for (int d = 0; d < 3; ++d)
+            {
+              history_[i][s].normal[d] = normal[3 * (i * m + s) + d];
+              history_[i][s].xi[d]     = xi[3 * (i * m + s) + d];
+            }
+          history_[i][s].used = used[i * m + s] != 0;
+        }
+    std::vector<Vec3> grid_position;
+    r.get(prefix + "/grid_position", grid_position);
+    if (!grid_position.empty())
+      {
+        if (grid_position.size() != surface_.n_nodes())
+          throw particles::StateError("'" + prefix + "/grid_position' holds " +
+                                      std::to_string(grid_position.size()) +
+                                      " nodes, the surface has " +
+                                      std::to_string(surface_.n_nodes()));
+        built_position_.swap(grid_position);
+        build_grid(r.get_double(prefix + "/grid_r_max"), built_position_);
+      }
+    n_builds_ = r.get_count(prefix + "/n_grid_builds");
+    std::vector<Vec3> res;
+    r.get(prefix + "/resultant", res, 2);
+    resultant_     = res[0];
+    moment_origin_ = res[1];
+    max_overlap_   = r.get_double(prefix + "/max_overlap");
+    deepest_       = r.get_count(prefix + "/deepest");
+    n_contacts_    = r.get_count(prefix + "/n_contacts");
+    n_dropped_     = r.get_count(prefix + "/n_dropped");
   }
 } // namespace floe::contact

@@ -19,9 +19,11 @@
 #include "contact/walls.h"
 #include "particles/des_contact_law.h"
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace floe::contact
@@ -56,6 +58,13 @@ namespace floe::contact
     std::size_t n_dropped() const { return n_dropped_; }
     std::size_t n_grid_builds() const { return n_builds_; }
 
+    /// Checkpoint: every particle's tangential springs, the positions the
+    /// broad-phase grid was built at (restore builds it from them again)
+    /// and the ice load of the last compute().
+    void save(particles::StateWriter &w, const std::string &prefix) const;
+    void restore(const particles::StateReader &r, const std::string &prefix,
+                 std::size_t n_particles);
+
   private:
     struct Candidate
     {
@@ -82,7 +91,7 @@ namespace floe::contact
     };
 
     bool needs_rebuild(double r_max) const;
-    void build_grid(double r_max);
+    void build_grid(double r_max, const std::vector<Vec3> &position);
     std::size_t cell_of(const Vec3 &x) const; ///< npos outside the grid
     int  gather_candidates(const Vec3 &x, double r, Candidate *out, int capacity) const;
     int  cull(const Vec3 &x, Candidate *c, int n) const;

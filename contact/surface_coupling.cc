@@ -72,4 +72,30 @@ namespace floe::contact
       s += j;
     return s;
   }
+
+  void SurfaceCoupling::save(particles::StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "/step_position", x0_);
+    w.put(prefix + "/step_velocity", v0_);
+    w.put(prefix + "/impulse", impulse_);
+    w.put(prefix + "/step_start", t0_);
+    w.put(prefix + "/step_duration", duration_);
+    w.put(prefix + "/position", triangles_.position);
+    w.put(prefix + "/velocity", triangles_.velocity);
+    contact_.save(w, prefix + "/contact");
+  }
+
+  void SurfaceCoupling::restore(const particles::StateReader &r, const std::string &prefix,
+                                std::size_t n_particles)
+  {
+    const std::size_t n = x0_.size();
+    r.get(prefix + "/step_position", x0_, n);
+    r.get(prefix + "/step_velocity", v0_, n);
+    r.get(prefix + "/impulse", impulse_, n);
+    t0_       = r.get_double(prefix + "/step_start");
+    duration_ = r.get_double(prefix + "/step_duration");
+    r.get(prefix + "/position", triangles_.position, n);
+    r.get(prefix + "/velocity", triangles_.velocity, n);
+    contact_.restore(r, prefix + "/contact", n_particles);
+  }
 } // namespace floe::contact

@@ -46,6 +46,13 @@ namespace floe::contact
     const TriangleSurface &triangles() const { return triangles_; }
     const std::string &name() const { return triangles_.name; }
 
+    /// Checkpoint: the coupling step in progress (the surface at its start,
+    /// the impulse so far) and the contact's springs. The structure's own
+    /// state is the structure's to keep.
+    void save(particles::StateWriter &w, const std::string &prefix) const;
+    void restore(const particles::StateReader &r, const std::string &prefix,
+                 std::size_t n_particles);
+
   private:
     structure::ContactSurface &surface_;
     TriangleSurface            triangles_;

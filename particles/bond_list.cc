@@ -169,7 +169,6 @@ namespace floe::particles
         // Cheap common case first: far from both strengths.
         if ((sig > bn_[b] || ta > bs_[b] || mohr_coulomb_[b]) && fails(b, sig, ta, mode))
           {
-            const double released = strain_energy(b);
             intact_[b]            = 0;
             force_i_[b].setZero();
             torque_i_[b].setZero();
@@ -177,10 +176,7 @@ namespace floe::particles
             BreakEvent ev{t, std::uint32_t(b), i, j,
                           p.position[i] + li * n, mode, sig, ta};
 #pragma omp critical(floe_bond_events)
-            {
-              events_.push_back(ev);
-              released_energy_ += released;
-            }
+            events_.push_back(ev);
             continue;
           }
         force_i_[b]  = fn_[b] * n + fs_[b];
@@ -196,8 +192,14 @@ namespace floe::particles
       {
         std::sort(events_.begin() + events_before, events_.end(),
                   [](const BreakEvent &a, const BreakEvent &c) { return a.bond < c.bond; });
+        // The released energy is summed here, in bond order, not in the
+        // critical section above: its order there follows the threads, and
+        // the sum would differ in its last bits from run to run. A broken
+        // bond keeps its spring forces, so strain_energy(b) is the energy
+        // it held when it failed.
         for (std::size_t k = events_before; k < events_.size(); ++k)
           {
+            released_energy_ += strain_energy(events_[k].bond);
             ++n_broken_;
             if (events_[k].mode == BreakMode::tension)
               ++n_broken_tension_;
@@ -254,5 +256,89 @@ namespace floe::particles
           ratio[i_[b]] = std::max(ratio[i_[b]], s);
           ratio[j_[b]] = std::max(ratio[j_[b]], s);
         }
+  }
+
+  void BondList::save(StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "/i", i_);
+    w.put(prefix + "/j", j_);
+    w.put(prefix + "/intact", intact_);
+    w.put(prefix + "/normal_force", fn_);
+    w.put(prefix + "/twisting_moment", mt_);
+    w.put(prefix + "/shear_force", fs_);
+    w.put(prefix + "/bending_moment", mb_);
+    // The per-step results of broken bonds stay zero once set so, and those
+    // of intact bonds are recomputed every step: they need not be kept.
+    const std::size_t ne = events_.size();
+    std::vector<double> time(ne), sigma(ne), tau(ne);
+    std::vector<Vec3>   position(ne);
+    std::vector<std::int64_t> bond(ne), i(ne), j(ne), mode(ne);
+    for (std::size_t k = 0; k < ne; ++k)
+      {
+        const BreakEvent &e = events_[k];
+        time[k]     = e.time;
+        sigma[k]    = e.sigma;
+        tau[k]      = e.tau;
+        position[k] = e.position;
+        bond[k]     = e.bond;
+        i[k]        = e.i;
+        j[k]        = e.j;
+        mode[k]     = std::int64_t(e.mode);
+      }
+    w.put(prefix + "/events/time", time);
+    w.put(prefix + "/events/sigma", sigma);
+    w.put(prefix + "/events/tau", tau);
+    w.put(prefix + "/events/position", position);
+    w.put(prefix + "/events/bond", bond);
+    w.put(prefix + "/events/i", i);
+    w.put(prefix + "/events/j", j);
+    w.put(prefix + "/events/mode", mode);
+    w.put_count(prefix + "/n_broken_tension", n_broken_tension_);
+    w.put_count(prefix + "/n_broken_shear", n_broken_shear_);
+    w.put(prefix + "/released_energy", released_energy_);
+  }
+
+  void BondList::restore(const StateReader &r, const std::string &prefix)
+  {
+    const std::size_t nb = n_bonds();
+    std::vector<std::uint32_t> i, j;
+    r.get(prefix + "/i", i, nb);
+    r.get(prefix + "/j", j, nb);
+    if (i != i_ || j != j_)
+      throw StateError("'" + prefix + "': the stored bonds join other particles than this "
+                       "scene's");
+    r.get(prefix + "/intact", intact_, nb);
+    r.get(prefix + "/normal_force", fn_, nb);
+    r.get(prefix + "/twisting_moment", mt_, nb);
+    r.get(prefix + "/shear_force", fs_, nb);
+    r.get(prefix + "/bending_moment", mb_, nb);
+    for (std::size_t b = 0; b < nb; ++b)
+      if (!intact_[b])
+        {
+          force_i_[b].setZero();
+          torque_i_[b].setZero();
+          torque_j_[b].setZero();
+        }
+    std::vector<double> time, sigma, tau;
+    std::vector<Vec3>   position;
+    std::vector<std::int64_t> bond, pi, pj, mode;
+    r.get(prefix + "/events/time", time);
+    const std::size_t ne = time.size();
+    r.get(prefix + "/events/sigma", sigma, ne);
+    r.get(prefix + "/events/tau", tau, ne);
+    r.get(prefix + "/events/position", position, ne);
+    r.get(prefix + "/events/bond", bond, ne);
+    r.get(prefix + "/events/i", pi, ne);
+    r.get(prefix + "/events/j", pj, ne);
+    r.get(prefix + "/events/mode", mode, ne);
+    events_.resize(ne);
+    for (std::size_t k = 0; k < ne; ++k)
+      events_[k] = {time[k],          std::uint32_t(bond[k]), std::uint32_t(pi[k]),
+                    std::uint32_t(pj[k]), position[k],       BreakMode(mode[k]),
+                    sigma[k],         tau[k]};
+    n_broken_tension_ = r.get_count(prefix + "/n_broken_tension");
+    n_broken_shear_   = r.get_count(prefix + "/n_broken_shear");
+    n_broken_         = n_broken_tension_ + n_broken_shear_;
+    released_energy_  = r.get_double(prefix + "/released_energy");
   }
 } // namespace floe::particles

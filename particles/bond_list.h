@@ -6,6 +6,7 @@
 #pragma once
 
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 
 #include <cstdint>
 #include <string>
@@ -107,6 +108,13 @@ namespace floe::particles
 
     const std::vector<BreakEvent> &events() const { return events_; }
     double released_energy() const { return released_energy_; }
+
+    /// Checkpoint: which bonds are intact, the four accumulated spring
+    /// forces of each, the break log and its counters. The constants and
+    /// the topology come from the case (the same add() calls); restore
+    /// checks the bond count and the pair of every bond.
+    void save(StateWriter &w, const std::string &prefix) const;
+    void restore(const StateReader &r, const std::string &prefix);
 
   private:
     bool fails(std::size_t b, double sigma, double tau, BreakMode &mode) const;

@@ -125,4 +125,26 @@ namespace floe::particles
     drift_bound_ = std::sqrt(max2);
     return drift_bound_ >= half_skin;
   }
+
+  void NeighborList::save(StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "/row_start", row_start_);
+    w.put(prefix + "/neighbor", neighbor_);
+    w.put(prefix + "/position_at_build", position_at_build_);
+    w.put(prefix + "/drift_bound", drift_bound_);
+    w.put_count(prefix + "/n_builds", n_builds_);
+  }
+
+  void NeighborList::restore(const StateReader &r, const std::string &prefix)
+  {
+    r.get(prefix + "/row_start", row_start_);
+    r.get(prefix + "/neighbor", neighbor_);
+    r.get(prefix + "/position_at_build", position_at_build_);
+    drift_bound_ = r.get_double(prefix + "/drift_bound");
+    n_builds_    = r.get_count(prefix + "/n_builds");
+    const std::size_t n = position_at_build_.size();
+    const bool never_built = row_start_.empty() && n == 0;
+    if (!never_built && (row_start_.size() != n + 1 || row_start_.back() != neighbor_.size()))
+      throw StateError("'" + prefix + "': the stored neighbour rows do not fit its pairs");
+  }
 } // namespace floe::particles

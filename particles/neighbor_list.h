@@ -6,6 +6,7 @@
 #pragma once
 
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 
 #include <cstdint>
 #include <vector>
@@ -40,6 +41,12 @@ namespace floe::particles
     std::uint32_t neighbor(std::size_t k) const { return neighbor_[k]; }
     const std::vector<std::uint32_t> &row_starts() const { return row_start_; }
     const std::vector<std::uint32_t> &neighbors() const { return neighbor_; }
+
+    /// Checkpoint: the list, the positions it was built at and the drift
+    /// bound, so that a restarted run rebuilds on the same steps as an
+    /// uninterrupted one (the cell grid is scratch and not kept).
+    void save(StateWriter &w, const std::string &prefix) const;
+    void restore(const StateReader &r, const std::string &prefix);
 
   private:
     double                     skin_;

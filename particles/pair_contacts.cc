@@ -86,4 +86,24 @@ namespace floe::particles
       return nullptr;
     return &xi_[it - neighbor_.begin()];
   }
+
+  void PairContacts::save(StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "/neighbor", neighbor_);
+    w.put(prefix + "/xi", xi_);
+    w.put(prefix + "/active", active_);
+  }
+
+  void PairContacts::restore(const StateReader &r, const std::string &prefix,
+                             const NeighborList &list, const BondList &bonds, std::size_t n)
+  {
+    rebuild(list, bonds, n);
+    std::vector<std::uint32_t> stored;
+    r.get(prefix + "/neighbor", stored, neighbor_.size());
+    if (stored != neighbor_)
+      throw StateError("'" + prefix + "/neighbor': the stored contact pairs are not those of the "
+                       "stored neighbour list");
+    r.get(prefix + "/xi", xi_, neighbor_.size());
+    r.get(prefix + "/active", active_, neighbor_.size());
+  }
 } // namespace floe::particles

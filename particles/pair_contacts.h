@@ -10,6 +10,7 @@
 #include "particles/des_contact_law.h"
 #include "particles/neighbor_list.h"
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 
 #include <cstdint>
 #include <vector>
@@ -43,6 +44,13 @@ namespace floe::particles
     std::size_t n_touching() const { return n_touching_; }
     /// Tangential history of the pair (i, j) or nullptr if not a candidate.
     const Vec3 *history(std::uint32_t i, std::uint32_t j) const;
+
+    /// Checkpoint: each pair's tangential spring and touching flag. restore
+    /// first takes the pairs of the (restored) neighbour list, as a rebuild
+    /// does, then the stored histories, which must match its pair count.
+    void save(StateWriter &w, const std::string &prefix) const;
+    void restore(const StateReader &r, const std::string &prefix, const NeighborList &list,
+                 const BondList &bonds, std::size_t n_particles);
 
   private:
     std::vector<std::uint32_t> row_start_, neighbor_;

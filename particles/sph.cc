@@ -48,6 +48,12 @@ namespace floe::particles
       reach_[i] = kind_[i] ? par_.smoothing_length : 0.0;
     list_.set_skin(par_.skin);
     list_.build(p, reach_);
+    make_full_rows();
+  }
+
+  void Sph::make_full_rows()
+  {
+    const std::size_t n = kind_.size();
     // Full rows: row i = its half row (j > i) followed by the pairs in
     // which i is the second member (j < i).
     // Pairs of two boundary particles (fixed, they never act on each other)
@@ -262,5 +268,30 @@ namespace floe::particles
       if (kind_[i] && kind_[i] != std::uint8_t(SphKind::boundary))
         v2 = std::max(v2, p.velocity[i].squaredNorm());
     return std::sqrt(v2);
+  }
+
+  void Sph::save(StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "/density", density_);
+    w.put(prefix + "/pressure", pressure_);
+    w.put_count(prefix + "/built", built_ ? 1 : 0);
+    list_.save(w, prefix + "/neighbors");
+  }
+
+  void Sph::restore(const StateReader &r, const std::string &prefix)
+  {
+    const std::size_t n = kind_.size();
+    r.get(prefix + "/density", density_, n);
+    r.get(prefix + "/pressure", pressure_, n);
+    built_ = r.get_count(prefix + "/built") != 0;
+    list_.set_skin(par_.skin);
+    list_.restore(r, prefix + "/neighbors");
+    if (built_)
+      {
+        if (list_.row_starts().size() != n + 1)
+          throw StateError("'" + prefix + "/neighbors': the stored SPH list has another node "
+                           "count than this scene");
+        make_full_rows();
+      }
   }
 } // namespace floe::particles

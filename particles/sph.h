@@ -25,6 +25,7 @@
 
 #include "particles/neighbor_list.h"
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 #include "particles/sph_eos.h"
 #include "particles/sph_kernel.h"
 
@@ -106,6 +107,12 @@ namespace floe::particles
     /// Kernel value and derivative of the chosen kernel (tests, builders).
     double kernel_value(double r) const;
 
+    /// Checkpoint: densities (the continuity equation's state), pressures
+    /// and the neighbour list with its build positions; the full rows are
+    /// derived from it again on restore.
+    void save(StateWriter &w, const std::string &prefix) const;
+    void restore(const StateReader &r, const std::string &prefix);
+
   private:
     template <class Kernel>
     void compute_forces(ParticleStorage &p);
@@ -114,6 +121,7 @@ namespace floe::particles
     template <class Kernel>
     void compute_summation(const ParticleStorage &p);
     void rebuild(const ParticleStorage &p);
+    void make_full_rows(); ///< full_start_, full_ from the half list
     void update_pressures();
 
     SphParameters par_;

@@ -5,7 +5,8 @@ add_library(floe_simulation
   surface_output.cc
   lab_analysis.cc
   virtual_lab.cc
-  simulation.cc)
+  simulation.cc
+  checkpoint.cc)
 target_include_directories(floe_simulation PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(floe_simulation floe_structure floe_contact floe_particles ${HDF5_C_LIBRARIES})
 target_include_directories(floe_simulation PUBLIC ${HDF5_C_INCLUDE_DIRS})

@@ -7,7 +7,9 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 
 namespace floe::simulation
@@ -248,6 +250,17 @@ namespace floe::simulation
     prm.declare_entry("Progress", "true", Bool(),
                       "Print a progress line (simulated time, steps/s, ETA).");
     prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry("Interval", "0", Double(0),
+                      "Simulated time between checkpoints of the whole state of the run "
+                      "(s); 0: none. floe run CASE --restart continues from the last one "
+                      "bit for bit (docs/reliability.md, 'Checkpoint and restart').");
+    prm.declare_entry("File", "checkpoint.h5", dealii::Patterns::Anything(),
+                      "The checkpoint (HDF5), relative to Output/Directory unless absolute. "
+                      "Each one is written to a temporary file, synced and renamed over "
+                      "the last; the one before is kept as <name>.prev.h5.");
+    prm.leave_subsection();
   }
 
   particles::DesContactLaw CaseParameters::particle_law() const
@@ -286,6 +299,35 @@ namespace floe::simulation
         throw InputError(c.file, entry, message);
     }
   } // namespace
+
+  std::string parameter_hash(dealii::ParameterHandler &prm)
+  {
+    // Entries that do not change the motion are set to fixed values first:
+    // the checkpoint settings, the thread count (the motion is bit-identical
+    // across thread counts, docs/reliability.md) and the progress line.
+    prm.enter_subsection("Checkpoint");
+    prm.set("Interval", "0");
+    prm.set("File", "checkpoint.h5");
+    prm.leave_subsection();
+    prm.enter_subsection("Scene");
+    prm.set("Threads", "0");
+    prm.leave_subsection();
+    prm.enter_subsection("Output");
+    prm.set("Progress", "true");
+    prm.leave_subsection();
+    std::ostringstream text;
+    prm.print_parameters(text, ParameterHandler::ShortPRM);
+    // FNV-1a, 64 bits: a fingerprint of the text, not a security hash.
+    std::uint64_t h = 14695981039346656037ull;
+    for (const unsigned char ch : text.str())
+      {
+        h ^= ch;
+        h *= 1099511628211ull;
+      }
+    std::ostringstream hex;
+    hex << std::hex << std::setw(16) << std::setfill('0') << h;
+    return hex.str();
+  }
 
   CaseParameters read_case(const std::string &file,
                            const std::vector<std::pair<std::string, std::string>> &overrides)
@@ -404,6 +446,16 @@ namespace floe::simulation
     c.snapshot_interval = prm.get_double("Snapshot interval");
     c.progress          = prm.get_bool("Progress");
     prm.leave_subsection();
+
+    prm.enter_subsection("Checkpoint");
+    c.checkpoint_interval = prm.get_double("Interval");
+    {
+      const std::string f = prm.get("File");
+      c.checkpoint_file   = f.empty() || f[0] == '/' ? f : c.output_directory + "/" + f;
+    }
+    prm.leave_subsection();
+    require(!c.checkpoint_file.empty(), c, "Checkpoint/File", "must not be empty");
+    c.parameter_hash = parameter_hash(prm);
 
     // Values the patterns cannot check.
     require(c.diameter > 0, c, "Specimen/Particle diameter", "must be positive");

@@ -87,6 +87,13 @@ namespace floe::simulation
     double snapshot_interval = 0.0;
     bool   progress          = true;
 
+    // Checkpoint (docs/reliability.md, "Checkpoint and restart")
+    double      checkpoint_interval = 0.0; ///< simulated s between checkpoints; 0: none
+    std::string checkpoint_file;           ///< path (Output/Directory joined)
+    /// Fingerprint of every parameter that shapes the run (parameter_hash):
+    /// a checkpoint is only taken up by the case that wrote it.
+    std::string parameter_hash;
+
     bool has(const std::string &effect) const { return effects.count(effect) > 0; }
     // Structure (effect "structure"): the deal.II model of subsection
     // Structure, coupled to the particles through its contact groups.
@@ -113,6 +120,12 @@ namespace floe::simulation
   /// value and return the case. Throws InputError naming file and entry.
   CaseParameters read_case(const std::string &file,
                            const std::vector<std::pair<std::string, std::string>> &overrides = {});
+
+  /// Hex fingerprint of the values in prm (after the file and overrides),
+  /// the checkpoint settings, Scene/Threads and Output/Progress left out
+  /// (set to fixed values in prm). Two cases with the same fingerprint build
+  /// the same scene and step it the same way.
+  std::string parameter_hash(dealii::ParameterHandler &prm);
 
   /// Write every parameter with its documentation (floe --print-parameters).
   void print_parameters(std::ostream &out);

@@ -76,13 +76,22 @@ namespace floe::simulation
       std::rename(tmp.c_str(), path.c_str());
     }
     records_.emplace_back(t, name.str());
-    {
-      const std::string pvd = directory_ + "/" + basename_ + ".pvd";
-      std::ofstream     out(pvd + ".tmp");
-      DataOutBase::write_pvd_record(out, records_);
-      out.close();
-      std::rename((pvd + ".tmp").c_str(), pvd.c_str());
-    }
+    write_pvd();
     return path;
+  }
+
+  void ParticleOutput::write_pvd() const
+  {
+    const std::string pvd = directory_ + "/" + basename_ + ".pvd";
+    std::ofstream     out(pvd + ".tmp");
+    dealii::DataOutBase::write_pvd_record(out, records_);
+    out.close();
+    std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+  }
+
+  void ParticleOutput::restore_records(const Records &records)
+  {
+    records_ = records;
+    write_pvd();
   }
 } // namespace floe::simulation

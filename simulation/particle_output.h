@@ -29,7 +29,16 @@ namespace floe::simulation
                       const particles::Sph *sph = nullptr);
     std::size_t n_snapshots() const { return records_.size(); }
 
+    /// The .pvd record: (time, .vtu name) of every snapshot so far.
+    using Records = std::vector<std::pair<double, std::string>>;
+    const Records &records() const { return records_; }
+    /// Continue after a restart: take the records a checkpoint kept and
+    /// rewrite the .pvd with them, dropping snapshots a killed run wrote
+    /// after its last checkpoint (the next write() reuses their numbers).
+    void restore_records(const Records &records);
+
   private:
+    void write_pvd() const;
     std::string directory_, basename_;
     std::vector<std::pair<double, std::string>> records_;
     std::vector<int>    bond_count_;

@@ -1,4 +1,5 @@
 #include "simulation/simulation.h"
+#include "simulation/simulation_output.h"
 
 #include "simulation/surface_output.h"
 #include "structure/structure.h"
@@ -26,25 +27,6 @@
 namespace floe::simulation
 {
   using particles::Vec3;
-
-  struct Simulation::Output
-  {
-    TimeSeriesWriter    series;
-    ParticleOutput      snapshots;
-    SurfaceOutput       surfaces;              ///< contact surfaces (effect structure)
-    structure::StructureOutput structure_snapshots; ///< displacement, von Mises
-    std::ofstream       ice_load_csv;          ///< Coupling/Ice load CSV
-    dealii::TimerOutput timers;
-    std::chrono::steady_clock::time_point start, last_progress;
-    std::size_t         step_at_start = 0;
-    bool                printed_progress = false;
-    Output(const std::string &dir, std::ostream &info)
-      : snapshots(dir)
-      , surfaces(dir)
-      , structure_snapshots(dir)
-      , timers(info, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
-    {}
-  };
 
   Simulation::Simulation(const CaseParameters &c, std::ostream &info)
     : par_(c), info_(info)
@@ -609,6 +591,8 @@ namespace floe::simulation
   {
     std::filesystem::create_directories(par_.output_directory);
     out_ = std::make_unique<Output>(par_.output_directory, info_);
+    if (!restart_)
+      next_checkpoint_ = par_.checkpoint_interval;
     std::vector<std::string> columns = {"time", "step", "displacement", "load",
                                         "lateral_strain", "kinetic_energy", "bond_energy",
                                         "contact_energy", "wall_contact_energy",
@@ -650,7 +634,7 @@ namespace floe::simulation
             columns.push_back(c->name() + "_contacts");
             units.push_back("-");
           }
-        if (par_.ice_load_csv)
+        if (par_.ice_load_csv && !restart_) // a restart continues the file
           {
             out_->ice_load_csv.open(par_.output_directory + "/ice_load.csv");
             out_->ice_load_csv << "time_s";
@@ -668,16 +652,24 @@ namespace floe::simulation
               units.push_back("m");
             }
       }
-    out_->series.open(par_.output_directory + "/series.h5", columns, units);
-    out_->series.set_attribute("case", par_.file);
-    out_->series.set_attribute("floe", "0.1.0");
-    initial_energy_ = energy().total();
+    if (restart_)
+      resume_output(columns); // series.h5, ice_load.csv, .pvd from the checkpoint on
+    else
+      {
+        out_->series.open(par_.output_directory + "/series.h5", columns, units);
+        out_->series.set_attribute("case", par_.file);
+        out_->series.set_attribute("floe", "0.1.0");
+        initial_energy_ = energy().total();
+      }
     out_->start = out_->last_progress = std::chrono::steady_clock::now();
     out_->step_at_start = step_;
 
-    record(true);
-    write_snapshot();
-    next_snapshot_ = par_.snapshot_interval;
+    if (!restart_)
+      {
+        record(true);
+        write_snapshot();
+        next_snapshot_ = par_.snapshot_interval;
+      }
     while (!finished())
       {
         step();
@@ -686,6 +678,11 @@ namespace floe::simulation
           {
             write_snapshot();
             next_snapshot_ += par_.snapshot_interval;
+          }
+        if (par_.checkpoint_interval > 0 && time_ + 0.5 * dt_ >= next_checkpoint_)
+          {
+            next_checkpoint_ += par_.checkpoint_interval; // saved with the state
+            write_checkpoint();
           }
         print_progress(false);
         if (!particles_.position.empty() && !std::isfinite(particles_.position[0].x()))

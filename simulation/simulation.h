@@ -14,6 +14,7 @@
 #include "particles/pair_contacts.h"
 #include "particles/particle_storage.h"
 #include "particles/sph.h"
+#include "particles/state_archive.h"
 #include "simulation/parameters.h"
 #include "simulation/virtual_lab.h"
 
@@ -74,7 +75,17 @@ namespace floe::simulation
     const StartupReport &report() const { return report_; }
     void print_report(std::ostream &out) const;
 
+    /// Continue from the case's last checkpoint (floe run CASE --restart):
+    /// call after setup(), before run(). Throws InputError naming the case,
+    /// Checkpoint/File and the checkpoint if there is none, HDF5 cannot read
+    /// it (truncated, damaged), another case wrote it, or the output it
+    /// continues is missing; the output folder is not touched until run().
+    void restore_checkpoint();
+    bool restarted() const { return restart_ != nullptr; }
+
     /// Run the lab test to its end, writing output; returns the analysis.
+    /// After restore_checkpoint() it continues the run and its output files
+    /// from the checkpoint.
     LabResult run();
     /// Time n steps without output (for cost estimates), in seconds per step.
     double time_steps(unsigned int n);
@@ -106,6 +117,11 @@ namespace floe::simulation
     void write_curve_files(const LabResult &r) const;
     bool finished() const;
     void print_progress(bool final);
+    // Checkpoint and restart (simulation/checkpoint.cc).
+    void write_checkpoint();
+    void save_state(particles::StateWriter &w) const;
+    void restore_state(const particles::StateReader &r);
+    void resume_output(const std::vector<std::string> &columns);
 
     CaseParameters              par_;
     std::ostream               &info_;
@@ -142,7 +158,9 @@ namespace floe::simulation
     // Recording.
     struct Output;
     std::unique_ptr<Output> out_;
-    double next_series_ = 0.0, next_snapshot_ = 0.0;
+    double next_series_ = 0.0, next_snapshot_ = 0.0, next_checkpoint_ = 0.0;
+    struct Restart;
+    std::unique_ptr<Restart> restart_; ///< set by restore_checkpoint()
     std::vector<double> disp_, load_, lateral_;
     double peak_load_ = 0.0;
     std::size_t events_written_ = 0;

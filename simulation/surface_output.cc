@@ -63,11 +63,23 @@ namespace floe::simulation
       DataOutBase::write_vtu(patches, names, vectors, flags, out);
     }
     it->second.push_back({t, name.str()});
-    const std::string pvd = directory_ + "/" + c.name() + ".pvd";
+    write_pvd(*it);
+  }
+
+  void SurfaceOutput::write_pvd(const Records::value_type &group) const
+  {
+    const std::string pvd = directory_ + "/" + group.first + ".pvd";
     {
       std::ofstream out(pvd + ".tmp");
-      DataOutBase::write_pvd_record(out, it->second);
+      dealii::DataOutBase::write_pvd_record(out, group.second);
     }
     std::rename((pvd + ".tmp").c_str(), pvd.c_str());
+  }
+
+  void SurfaceOutput::restore_records(const Records &records)
+  {
+    records_ = records;
+    for (const auto &g : records_)
+      write_pvd(g);
   }
 } // namespace floe::simulation

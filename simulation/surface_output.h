@@ -20,8 +20,15 @@ namespace floe::simulation
     explicit SurfaceOutput(std::string directory);
     void write(const contact::SurfaceCoupling &c, double t);
 
+    /// Per group, its .pvd record; restore_records continues them after a
+    /// restart (rewriting each .pvd without what a killed run wrote past it).
+    using Records = std::vector<std::pair<std::string, std::vector<std::pair<double, std::string>>>>;
+    const Records &records() const { return records_; }
+    void restore_records(const Records &records);
+
   private:
+    void write_pvd(const Records::value_type &group) const;
     std::string directory_;
-    std::vector<std::pair<std::string, std::vector<std::pair<double, std::string>>>> records_;
+    Records     records_;
   };
 } // namespace floe::simulation

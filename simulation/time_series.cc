@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace floe::simulation
@@ -79,6 +80,102 @@ namespace floe::simulation
     n_written_ = 0;
     n_breaks_  = 0;
     buffer_.clear();
+  }
+
+  namespace
+  {
+    /// Length of the 1-D dataset group/name, or -1 if it cannot be read.
+    long long dataset_length(hid_t file, const std::string &path)
+    {
+      if (H5Lexists(file, path.substr(0, path.find('/')).c_str(), H5P_DEFAULT) <= 0 ||
+          H5Lexists(file, path.c_str(), H5P_DEFAULT) <= 0)
+        return -1;
+      hid_t ds = H5Dopen2(file, path.c_str(), H5P_DEFAULT);
+      if (ds < 0)
+        return -1;
+      hid_t   space = H5Dget_space(ds);
+      hsize_t dims[1] = {0};
+      const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+      H5Sclose(space);
+      H5Dclose(ds);
+      return rank == 1 ? (long long)dims[0] : -1;
+    }
+
+    void cut_1d(hid_t ds, hsize_t n)
+    {
+      hsize_t size[1] = {n};
+      if (H5Dset_extent(ds, size) < 0)
+        throw std::runtime_error("HDF5: cannot cut a dataset back to the checkpoint's rows");
+    }
+
+    /// Silence HDF5's own error stack printing while probing a file.
+    struct QuietHdf5
+    {
+      H5E_auto2_t func = nullptr;
+      void       *data = nullptr;
+      QuietHdf5()
+      {
+        H5Eget_auto2(H5E_DEFAULT, &func, &data);
+        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+      }
+      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+    };
+  } // namespace
+
+  std::string TimeSeriesWriter::why_not_resumable(const std::string &file, std::size_t n_rows,
+                                                  std::size_t n_breaks)
+  {
+    QuietHdf5 quiet;
+    hid_t     f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0)
+      return "the time series " + file + " cannot be opened (missing or damaged)";
+    const long long rows   = dataset_length(f, "series/time");
+    const long long breaks = dataset_length(f, "bond_breaks/time");
+    H5Fclose(f);
+    if (rows < (long long)n_rows || breaks < (long long)n_breaks)
+      return "the time series " + file + " holds " + std::to_string(std::max(rows, 0LL)) +
+             " rows and " + std::to_string(std::max(breaks, 0LL)) +
+             " bond breaks, fewer than the checkpoint's " + std::to_string(n_rows) + " and " +
+             std::to_string(n_breaks) + ": it is not the output this checkpoint continues";
+    return "";
+  }
+
+  void TimeSeriesWriter::resume(const std::string &file, const std::vector<std::string> &columns,
+                                std::size_t n_rows, std::size_t n_breaks)
+  {
+    close();
+    const std::string why = why_not_resumable(file, n_rows, n_breaks);
+    if (!why.empty())
+      throw std::runtime_error(why);
+    file_ = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (file_ < 0)
+      throw std::runtime_error("cannot open HDF5 file " + file + " for writing");
+    series_group_ = H5Gopen2(file_, "series", H5P_DEFAULT);
+    breaks_group_ = H5Gopen2(file_, "bond_breaks", H5P_DEFAULT);
+    columns_ = columns;
+    datasets_.clear();
+    for (const std::string &c : columns)
+      {
+        if (H5Lexists(series_group_, c.c_str(), H5P_DEFAULT) <= 0)
+          throw std::runtime_error("the time series " + file + " has no column '" + c +
+                                   "': it was written by another case");
+        hid_t ds = H5Dopen2(series_group_, c.c_str(), H5P_DEFAULT);
+        cut_1d(ds, n_rows);
+        datasets_.push_back(ds);
+      }
+    for (const char *name : {"time", "x", "y", "z", "sigma", "tau", "i", "j", "mode"})
+      {
+        hid_t ds = H5Dopen2(breaks_group_, name, H5P_DEFAULT);
+        if (ds < 0)
+          throw std::runtime_error("the time series " + file + " has no bond_breaks/" + name);
+        cut_1d(ds, n_breaks);
+        H5Dclose(ds);
+      }
+    n_written_ = n_rows;
+    n_breaks_  = n_breaks;
+    buffer_.clear();
+    break_buffer_.clear();
+    H5Fflush(file_, H5F_SCOPE_GLOBAL);
   }
 
   void TimeSeriesWriter::append(const std::vector<double> &row)

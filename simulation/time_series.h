@@ -21,6 +21,15 @@ namespace floe::simulation
     /// Create (truncate) the file with these column names and units.
     void open(const std::string &file, const std::vector<std::string> &columns,
               const std::vector<std::string> &units);
+    /// Continue file after a restart: open it, find these columns and cut
+    /// every series to n_rows rows and the bond breaks to n_breaks, which
+    /// drops what a killed run wrote past its last checkpoint.
+    void resume(const std::string &file, const std::vector<std::string> &columns,
+                std::size_t n_rows, std::size_t n_breaks);
+    /// Why file cannot be resumed at (n_rows, n_breaks), or "" if it can:
+    /// it must open and hold at least that many rows and breaks.
+    static std::string why_not_resumable(const std::string &file, std::size_t n_rows,
+                                         std::size_t n_breaks);
     void append(const std::vector<double> &row);
     /// Append bond failures [from, events.size()) of the log.
     void append_breaks(const std::vector<particles::BreakEvent> &events, std::size_t from);
@@ -35,6 +44,7 @@ namespace floe::simulation
     /// Write a named scalar result at the root (E_c, sigma_c, ...).
     void set_result(const std::string &name, double value);
 
+    std::size_t n_breaks() const { return n_breaks_ + break_buffer_.size(); }
     std::size_t n_rows() const { return n_written_ + buffer_.size() / std::max<std::size_t>(1, columns_.size()); }
 
   private:

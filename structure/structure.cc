@@ -631,6 +631,62 @@ namespace floe::structure
     return it->second;
   }
 
+  namespace
+  {
+    // One rank: the locally owned range is the whole vector.
+    void put_vector(particles::StateWriter &w, const std::string &path, const Vector &x)
+    {
+      w.put_doubles(path, x.begin(), std::size_t(x.end() - x.begin()), 1);
+    }
+    void get_vector(const particles::StateReader &r, const std::string &path, Vector &x)
+    {
+      const std::size_t n = std::size_t(x.end() - x.begin());
+      if (r.rows(path) != n)
+        throw particles::StateError("'" + path + "' holds " + std::to_string(r.rows(path)) +
+                                    " degrees of freedom, the structure has " +
+                                    std::to_string(n));
+      r.get_doubles(path, x.begin(), n, 1);
+    }
+  } // namespace
+
+  void Structure::save(particles::StateWriter &w, const std::string &prefix) const
+  {
+    put_vector(w, prefix + "/displacement", u_);
+    put_vector(w, prefix + "/velocity", v_);
+    put_vector(w, prefix + "/acceleration", a_);
+    put_vector(w, prefix + "/load", load_);
+    w.put(prefix + "/time", time_);
+    w.put(prefix + "/time_step", dt_);
+    const auto eig = [](const Eigen::VectorXd &v) {
+      return std::vector<double>(v.data(), v.data() + v.size());
+    };
+    w.put(prefix + "/modal_q", eig(modal_.q));
+    w.put(prefix + "/modal_qd", eig(modal_.qd));
+    w.put(prefix + "/modal_qdd", eig(modal_.qdd));
+  }
+
+  void Structure::restore(const particles::StateReader &r, const std::string &prefix)
+  {
+    get_vector(r, prefix + "/displacement", u_);
+    get_vector(r, prefix + "/velocity", v_);
+    get_vector(r, prefix + "/acceleration", a_);
+    get_vector(r, prefix + "/load", load_);
+    time_ = r.get_double(prefix + "/time");
+    if (r.get_double(prefix + "/time_step") != dt_)
+      throw particles::StateError("'" + prefix + "/time_step': the structure's step differs "
+                                  "from this run's");
+    const auto eig = [&](const std::string &name, Eigen::VectorXd &v) {
+      std::vector<double> x;
+      r.get(prefix + "/" + name, x, std::size_t(v.size()));
+      v = Eigen::Map<const Eigen::VectorXd>(x.data(), Eigen::Index(x.size()));
+    };
+    eig("modal_q", modal_.q);
+    eig("modal_qd", modal_.qd);
+    eig("modal_qdd", modal_.qdd);
+    if (prm_.model != Model::rigid)
+      update_surfaces();
+  }
+
   void Structure::update_surfaces()
   {
     const double *u = u_.begin(), *v = v_.begin();

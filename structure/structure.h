@@ -23,6 +23,8 @@
 #include "structure/modal_dynamics.h"
 #include "structure/parameters.h"
 
+#include "particles/state_archive.h"
+
 #include <deal.II/base/tensor.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -131,6 +133,13 @@ namespace floe::structure
     /// Static solution K u = f of the current load (for tests and initial
     /// states).
     void solve_static(Vector &u);
+
+    /// Checkpoint: u, v, a (and for the modal model its coordinates), the
+    /// load of the last step and the time; restore brings the contact
+    /// surfaces to the restored state. The matrices and their factorisation
+    /// come from setup() and set_time_step(), as in the first run.
+    void save(particles::StateWriter &w, const std::string &prefix) const;
+    void restore(const particles::StateReader &r, const std::string &prefix);
 
     // ---- state out ----------------------------------------------------
     const Vector &displacement() const { return u_; }

@@ -90,13 +90,24 @@ namespace floe::structure
       out.write_vtu(f);
     }
     records_.emplace_back(t, name.str());
+    write_pvd();
+    return name.str();
+  }
+
+  void StructureOutput::write_pvd() const
+  {
     const std::string pvd = directory_ + "/" + basename_ + ".pvd";
     {
       std::ofstream f(pvd + ".tmp");
       DataOutBase::write_pvd_record(f, records_);
     }
     std::rename((pvd + ".tmp").c_str(), pvd.c_str());
-    return name.str();
+  }
+
+  void StructureOutput::restore_records(const Records &records)
+  {
+    records_ = records;
+    write_pvd();
   }
 
   std::string write_modes(const Structure &s, const std::string &directory)

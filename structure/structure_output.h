@@ -22,7 +22,14 @@ namespace floe::structure
     std::string write(const Structure &s, double t);
     std::size_t n_snapshots() const { return records_.size(); }
 
+    /// The .pvd record; restore_records continues it after a restart
+    /// (rewriting the .pvd without what a killed run wrote past it).
+    using Records = std::vector<std::pair<double, std::string>>;
+    const Records &records() const { return records_; }
+    void restore_records(const Records &records);
+
   private:
+    void write_pvd() const;
     std::string directory_, basename_;
     std::vector<std::pair<double, std::string>> records_;
   };

@@ -71,6 +71,13 @@ floe_particle_test(floe_stability_lattice_tests stability stability/lattice_ener
 floe_simulation_test(floe_stability_lab_tests stability 1 600 stability/fracture_energy_test.cc)
 floe_simulation_test(floe_determinism_tests stability 2 600 stability/determinism_test.cc)
 
+# Checkpoint and restart: the floe binary killed with SIGKILL and restarted
+# (in child processes, so the test itself needs no MPI), refusals, the
+# atomic write.
+floe_simulation_test(floe_restart_tests stability 1 300 stability/restart_test.cc)
+target_compile_definitions(floe_restart_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
+add_dependencies(floe_restart_tests floe)
+
 # Free scenes with the field-case drivers (floating start, pusher).
 floe_simulation_test(floe_free_scene_tests integration 1 300 integration/free_scene_test.cc)
 

@@ -244,7 +244,7 @@ namespace
         if (ext != ".csv" && ext != ".pvd" && ext != ".vtu")
           continue;
         ASSERT_TRUE(fs::exists(two / name)) << name << " missing after the restart";
-        EXPECT_EQ(without_date(e.path()), without_date(two / name)) << name << " differs";
+        EXPECT_TRUE(without_date(e.path()) == without_date(two / name)) << name << " differs";
         ++compared;
       }
     EXPECT_GT(compared, 3u);
@@ -285,31 +285,32 @@ namespace
 } // namespace
 
 // A bonded uniaxial specimen (D = 40 mm, 528 particles, 2537 bonds) crushed
-// at 50 mm/s to its stop, bonds breaking and contacts forming: one series
-// row per step (so the 512-row buffer reaches the file between checkpoints),
-// killed at t >= 0.014 s, after the checkpoint of 0.01 s.
+// at 50 mm/s to 6 mm (0.12 s, 19,234 steps; its peak is at 0.03 s): one
+// series row per step (so that the 512-row buffer reaches the file between
+// checkpoints), killed at t >= 0.04 s, after the checkpoint of 0.035 s, which
+// holds broken bonds and the tangential springs of touching fragments.
 TEST(Restart, KilledLabRunRestartedIsBitIdentical)
 {
   kill_and_restart(source_dir + "/cases/lab-uniaxial/case.prm",
                    {"Specimen/Particle diameter=0.04", "Loading/Speed=0.05",
-                    "Output/Series interval=1e-6", "Output/Snapshot interval=0.002",
-                    "Checkpoint/Interval=0.01"},
-                   "particles_00007.vtu", "restart-lab");
+                    "Loading/Stop fraction=0", "Output/Series interval=1e-6",
+                    "Output/Snapshot interval=0.005", "Checkpoint/Interval=0.035"},
+                   "particles_00008.vtu", "restart-lab");
 }
 
 // The ice block dropped onto the elastic cantilever (k = 10 substeps per
 // structure step), shortened to 0.06 s: it lands at 0.032 s. A series row
 // every 5 us (so that rows reach the file between checkpoints). Killed after the
-// snapshot of 0.035 s, restarted from the checkpoint of 0.03 s (mid coupling
-// step), through the impact; ice_load.csv and the structure's and surface's
-// records are compared too.
+// snapshot of 0.045 s and restarted from the checkpoint of 0.0375 s: after
+// the impact, the beam vibrating, in the middle of a coupling step.
+// ice_load.csv and the structure's and surface's records are compared too.
 TEST(Restart, KilledCoupledRunRestartedIsBitIdentical)
 {
   kill_and_restart(source_dir + "/cases/block-on-cantilever/case.prm",
                    {"Time/End time=0.06", "Output/Series interval=5e-6",
                     "Output/Snapshot interval=0.005",
-                    "Checkpoint/Interval=0.01", "Coupling/Ice load CSV=true"},
-                   "particles_00007.vtu", "restart-coupled");
+                    "Checkpoint/Interval=0.0125", "Coupling/Ice load CSV=true"},
+                   "particles_00009.vtu", "restart-coupled");
 }
 
 // Refused before the run, naming the case, Checkpoint/File and the

@@ -3,6 +3,7 @@
 // to a file of its own; each must stop before the run with one InputError
 // whose message names that file and the entry, and must leave what an
 // earlier run wrote in the output folder untouched.
+#include "simulation/checkpoint.h"
 #include "simulation/input_error.h"
 #include "simulation/parameters.h"
 #include "simulation/simulation.h"
@@ -29,11 +30,12 @@ namespace
     const char *entry;   ///< Section/Entry or Section/Sub/Entry spoiled
     const char *value;   ///< the bad value
     const char *named = nullptr; ///< the name the message must hold (default: the entry's)
+    bool restart = false;        ///< floe run --restart: the case continues a checkpoint
   };
 
   // Entries the issue names: unknown entry, wrong sign, out of range, missing
   // mesh, mesh without the named group, particles inside the structure, an
-  // effect without its parameters (a truncated checkpoint: no checkpoints yet).
+  // effect without its parameters, a truncated checkpoint.
   const std::vector<BadInput> table = {
     {"unknown entry", "lab-uniaxial", "Particles/Colour", "red"},
     {"unknown subsection", "lab-uniaxial", "Paint/Colour", "red", "Paint"},
@@ -59,6 +61,8 @@ namespace
     {"Poisson's ratio of steel 0.6", "block-on-cantilever", "Structure/Material/Poisson's ratio", "0.6"},
     {"ice inside the structure", "block-on-cantilever", "Specimen/Position", "1.86, 0.02, 0.058"},
     {"hydrostatic water without gravity", "floating-block", "Scene/Effects", "bonds, hydrostatic water"},
+    // Written by the test below: a checkpoint cut to half its length.
+    {"truncated checkpoint", "lab-uniaxial", "Checkpoint/File", "truncated-checkpoint.h5", nullptr, true},
   };
 
   /// The case text with `set Entry = value` appended in its subsections
@@ -88,6 +92,15 @@ TEST(BadInput, EveryMalformedCaseStopsWithFileAndEntryAndKeepsEarlierResults)
   // What an earlier run left in the output folder.
   const std::string earlier = "results of an earlier run\n";
   std::ofstream(dir / "output" / "series.h5") << earlier;
+  {
+    // A checkpoint (of any content) truncated as a full disk or a killed
+    // copy leaves it.
+    const std::string ck = (dir / "output" / "truncated-checkpoint.h5").string();
+    floe::simulation::write_checkpoint_file(ck, [](floe::particles::StateWriter &w) {
+      w.put("particles/position", std::vector<floe::particles::Vec3>(5000));
+    });
+    fs::resize_file(ck, fs::file_size(ck) / 2);
+  }
   ASSERT_GE(table.size(), 20u);
   for (const BadInput &b : table)
     {
@@ -113,6 +126,8 @@ TEST(BadInput, EveryMalformedCaseStopsWithFileAndEntryAndKeepsEarlierResults)
           std::ostringstream info;
           floe::simulation::Simulation sim(c, info);
           sim.setup();
+          if (b.restart)
+            sim.restore_checkpoint();
         }
       catch (const InputError &e)
         {

@@ -4,6 +4,8 @@
 #include "simulation/simulation_output.h"
 #include "structure/structure.h"
 
+#include "simulation/quiet_hdf5.h"
+
 #include <hdf5.h>
 
 #include <fcntl.h>
@@ -26,20 +28,6 @@ namespace floe::simulation
 
     /// Bumped when the layout changes; a checkpoint of another format is refused.
     constexpr std::int64_t format_version = 1;
-
-    /// HDF5 prints its error stack by default; floe says what went wrong
-    /// itself, so the stack is off while a checkpoint is written or read.
-    struct QuietHdf5
-    {
-      H5E_auto2_t func = nullptr;
-      void       *data = nullptr;
-      QuietHdf5()
-      {
-        H5Eget_auto2(H5E_DEFAULT, &func, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      }
-      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-    };
 
     class Hdf5Writer : public particles::StateWriter
     {

@@ -679,14 +679,15 @@ namespace floe::simulation
             write_snapshot();
             next_snapshot_ += par_.snapshot_interval;
           }
+        print_progress(false);
+        if (!particles_.position.empty() && !std::isfinite(particles_.position[0].x()))
+          throw std::runtime_error("the simulation became unstable (non-finite positions)");
+        // After the finiteness check: an unstable state never replaces a checkpoint.
         if (par_.checkpoint_interval > 0 && time_ + 0.5 * dt_ >= next_checkpoint_)
           {
             next_checkpoint_ += par_.checkpoint_interval; // saved with the state
             write_checkpoint();
           }
-        print_progress(false);
-        if (!particles_.position.empty() && !std::isfinite(particles_.position[0].x()))
-          throw std::runtime_error("the simulation became unstable (non-finite positions)");
       }
     record(true);
     write_snapshot();

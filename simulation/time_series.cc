@@ -1,5 +1,7 @@
 #include "simulation/time_series.h"
 
+#include "simulation/quiet_hdf5.h"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -107,19 +109,6 @@ namespace floe::simulation
       if (H5Dset_extent(ds, size) < 0)
         throw std::runtime_error("HDF5: cannot cut a dataset back to the checkpoint's rows");
     }
-
-    /// Silence HDF5's own error stack printing while probing a file.
-    struct QuietHdf5
-    {
-      H5E_auto2_t func = nullptr;
-      void       *data = nullptr;
-      QuietHdf5()
-      {
-        H5Eget_auto2(H5E_DEFAULT, &func, &data);
-        H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-      }
-      ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-    };
   } // namespace
 
   std::string TimeSeriesWriter::why_not_resumable(const std::string &file, std::size_t n_rows,

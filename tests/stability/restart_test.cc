@@ -299,15 +299,16 @@ TEST(Restart, KilledLabRunRestartedIsBitIdentical)
 }
 
 // The ice block dropped onto the elastic cantilever (k = 10 substeps per
-// structure step), shortened to 0.06 s: it lands at 0.032 s. A series row
-// every 5 us (so that rows reach the file between checkpoints). Killed after the
+// structure step), shortened to 0.055 s: it lands at 0.032 s. A series row
+// every 10 us (512 of them, one buffer, reach the file 5.1 ms after a
+// checkpoint, before the kill). Killed after the
 // snapshot of 0.045 s and restarted from the checkpoint of 0.0375 s: after
 // the impact, the beam vibrating, in the middle of a coupling step.
 // ice_load.csv and the structure's and surface's records are compared too.
 TEST(Restart, KilledCoupledRunRestartedIsBitIdentical)
 {
   kill_and_restart(source_dir + "/cases/block-on-cantilever/case.prm",
-                   {"Time/End time=0.06", "Output/Series interval=5e-6",
+                   {"Time/End time=0.055", "Output/Series interval=1e-5",
                     "Output/Snapshot interval=0.005",
                     "Checkpoint/Interval=0.0125", "Coupling/Ice load CSV=true"},
                    "particles_00009.vtu", "restart-coupled");

@@ -170,7 +170,8 @@ namespace
   /// snapshot file `kill_after` exists (after a checkpoint), then restarted;
   /// then compare every output file.
   void kill_and_restart(const std::string &case_file, std::vector<std::string> sets,
-                        const std::string &kill_after, const std::string &tag)
+                        const std::string &kill_after, const std::string &tag,
+                        bool rows_past_checkpoint = true)
   {
     TempDir dir(tag);
     const fs::path one = dir.path() / "one", two = dir.path() / "two";
@@ -220,7 +221,8 @@ namespace
         ++snapshots;
       const std::size_t rows = series_rows(two / "series.h5");
       EXPECT_GT(snapshots, kept_snapshots) << "no snapshot written past the checkpoint";
-      EXPECT_GT(rows, kept_rows) << "no series rows written past the checkpoint";
+      if (rows_past_checkpoint)
+        EXPECT_GT(rows, kept_rows) << "no series rows written past the checkpoint";
       if (std::getenv("FLOE_TEST_VERBOSE"))
         std::printf("  [floe] killed at %zu rows on disk and %zu snapshots; the checkpoint keeps "
                     "%zu rows and %zu snapshots\n",
@@ -312,6 +314,30 @@ TEST(Restart, KilledCoupledRunRestartedIsBitIdentical)
                     "Output/Snapshot interval=0.005",
                     "Checkpoint/Interval=0.0125", "Coupling/Ice load CSV=true"},
                    "particles_00009.vtu", "restart-coupled");
+}
+
+// SPH water (the dam break, shortened to 0.06 s; 800 water and 10,680
+// boundary particles): densities and the SPH neighbour list restored.
+// Killed after the snapshot of 0.03 s, restarted from the checkpoint of
+// 0.02 s. The series (a row every 2 ms, one per 13 steps) never fills its
+// 512-row buffer between checkpoints, so only snapshots lie past it.
+TEST(Restart, KilledSphRunRestartedIsBitIdentical)
+{
+  kill_and_restart(source_dir + "/cases/dam-break/case.prm",
+                   {"Time/End time=0.06", "Output/Snapshot interval=0.005",
+                    "Checkpoint/Interval=0.02"},
+                   "particles_00006.vtu", "restart-sph", false);
+}
+
+// The ice block (420 particles, 1982 bonds) floating in hydrostatic water (its added mass changes the
+// inverse masses every step), to 1 s: killed after the snapshot of 0.4 s,
+// restarted from the checkpoint of 0.3 s.
+TEST(Restart, KilledFloatingRunRestartedIsBitIdentical)
+{
+  kill_and_restart(source_dir + "/cases/floating-block/case.prm",
+                   {"Time/End time=1", "Output/Snapshot interval=0.05",
+                    "Checkpoint/Interval=0.3"},
+                   "particles_00008.vtu", "restart-floating", false);
 }
 
 // Refused before the run, naming the case, Checkpoint/File and the

@@ -388,6 +388,15 @@ TEST(Restart, MissingTruncatedAndForeignCheckpointsAreRefused)
   EXPECT_EQ(read_text(dir.path() / "series.h5"), series) << "the output was touched";
   if (std::getenv("FLOE_TEST_VERBOSE"))
     std::printf("  [floe] %s\n", m.c_str());
+
+  // Doing what it says (the previous checkpoint copied over it) is taken.
+  fs::copy_file(floe::simulation::previous_checkpoint(ck), ck, fs::copy_options::overwrite_existing);
+  EXPECT_EQ(restart_refusal(c), "");
+  // Without the output it continues, it is refused.
+  fs::rename(dir.path() / "series.h5", dir.path() / "series-moved.h5");
+  m = restart_refusal(c);
+  EXPECT_NE(m.find("cannot continue from the checkpoint " + ck), std::string::npos) << m;
+  EXPECT_NE(m.find("series.h5 cannot be opened"), std::string::npos) << m;
 }
 
 // The temporary file + rename sequence: a second write keeps the first as

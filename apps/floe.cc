@@ -239,7 +239,8 @@ Plot it with: python3 tools/plot_lab.py <output directory>
       .add("time_step_s", sim.report().time_step)
       .add("critical_time_step_s", sim.report().critical.critical)
       .add("wall_time_s", wall)
-      .add("particle_steps_per_s", sim.report().n_particles * double(sim.step_number()) / wall);
+      .add("particle_steps_per_s",
+           sim.report().n_particles * double(sim.step_number() - sim.step_at_restart()) / wall);
     if (sim.report().sph_time_step > 0)
       j.add("sph_ds_parts", double(sim.report().n_sph_ds))
         .add("sph_water_particles", double(sim.report().n_water))
@@ -266,8 +267,12 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         << r.fit_r2 << ")\n"
         << "  flexural strength        = " << r.flexural_strength / 1e6 << " MPa at deflection "
         << r.displacement_at_peak * 1e3 << " mm\n";
-    o << "  peak load " << r.peak_load / 1e3 << " kN; " << sim.step_number() << " steps in "
-      << wall << " s (" << sim.report().n_particles * double(sim.step_number()) / wall / 1e6
+    // After --restart the wall time covers the steps since the checkpoint only.
+    const double stepped = double(sim.step_number() - sim.step_at_restart());
+    o << "  peak load " << r.peak_load / 1e3 << " kN; " << sim.step_number() << " steps";
+    if (sim.restarted())
+      o << " (" << stepped << " since the checkpoint)";
+    o << " in " << wall << " s (" << sim.report().n_particles * stepped / wall / 1e6
       << " M particle-steps/s)\n";
   }
 } // namespace

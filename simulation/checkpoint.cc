@@ -543,9 +543,12 @@ namespace floe::simulation
                          "cannot continue from the checkpoint " + file + ": " +
                            (bad.empty() ? bad_csv : bad) + "; " + fresh);
       }
+    restart_->step = step_;
     info_ << "  restarting from " << file << " at t = " << time_ << " s (step " << step_
           << ")\n";
   }
+
+  std::size_t Simulation::step_at_restart() const { return restart_ ? restart_->step : 0; }
 
   void Simulation::resume_output(const std::vector<std::string> &columns)
   {

@@ -82,6 +82,8 @@ namespace floe::simulation
     /// continues is missing; the output folder is not touched until run().
     void restore_checkpoint();
     bool restarted() const { return restart_ != nullptr; }
+    /// The step the run restarted at (0 without --restart).
+    std::size_t step_at_restart() const;
 
     /// Run the lab test to its end, writing output; returns the analysis.
     /// After restore_checkpoint() it continues the run and its output files

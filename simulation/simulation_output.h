@@ -42,6 +42,7 @@ namespace floe::simulation
   struct Simulation::Restart
   {
     std::string                     file; ///< the checkpoint
+    std::size_t                     step = 0; ///< its step
     std::size_t                     series_rows = 0, series_breaks = 0;
     std::int64_t                    ice_load_csv_bytes = -1; ///< -1: no ice_load.csv
     ParticleOutput::Records         particle_records;

@@ -102,6 +102,8 @@ options:
   --set Section/Entry=value override one parameter of the case (repeatable),
                             e.g. --set "Bonds/Normal strength=0.5e6"
   --threads N               OpenMP threads (overrides Scene/Threads)
+  --restart                 floe run: continue from the case's last checkpoint
+                            (subsection Checkpoint) and its output files
   --json                    print the numbers as one JSON object on stdout
                             (human-readable text then goes to stderr)
 
@@ -115,6 +117,7 @@ Plot it with: python3 tools/plot_lab.py <output directory>
     std::string command, sub, file;
     std::vector<std::pair<std::string, std::string>> overrides;
     bool json = false;
+    bool restart = false; ///< floe run CASE --restart
     int  threads = -1;
     floe::apps::CalibrateOptions calibrate; ///< calibrate's and measure's options
     floe::apps::StudyOptions     study;     ///< study's options
@@ -129,6 +132,8 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         const std::string a = argv[k];
         if (a == "--json")
           o.json = true;
+        else if (a == "--restart")
+          o.restart = true;
         else if (a == "--set" || a == "--threads")
           {
             if (k + 1 >= argc)
@@ -236,7 +241,8 @@ Plot it with: python3 tools/plot_lab.py <output directory>
       .add("time_step_s", sim.report().time_step)
       .add("critical_time_step_s", sim.report().critical.critical)
       .add("wall_time_s", wall)
-      .add("particle_steps_per_s", sim.report().n_particles * double(sim.step_number()) / wall);
+      .add("particle_steps_per_s",
+           sim.report().n_particles * double(sim.step_number() - sim.step_at_restart()) / wall);
     if (sim.report().sph_time_step > 0)
       j.add("sph_ds_parts", double(sim.report().n_sph_ds))
         .add("sph_water_particles", double(sim.report().n_water))
@@ -263,10 +269,15 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         << r.fit_r2 << ")\n"
         << "  flexural strength        = " << r.flexural_strength / 1e6 << " MPa at deflection "
         << r.displacement_at_peak * 1e3 << " mm\n";
+    // After --restart the wall time covers the steps since the checkpoint only.
+    const double stepped = double(sim.step_number() - sim.step_at_restart());
+    o << " ";
     if (r.test != LabTest::none)
-      o << "  peak load " << r.peak_load / 1e3 << " kN;";
-    o << "  " << sim.step_number() << " steps in "
-      << wall << " s (" << sim.report().n_particles * double(sim.step_number()) / wall / 1e6
+      o << " peak load " << r.peak_load / 1e3 << " kN;";
+    o << " " << sim.step_number() << " steps";
+    if (sim.restarted())
+      o << " (" << stepped << " since the checkpoint)";
+    o << " in " << wall << " s (" << sim.report().n_particles * stepped / wall / 1e6
       << " M particle-steps/s)\n";
   }
 } // namespace
@@ -306,8 +317,12 @@ int main(int argc, char **argv)
         }
       // A structure-only case (no subsection Scene) runs the structure's own
       // driver; a scene with particles and a structure runs the coupled loop.
-      if (o.command == "modes" || ((o.command == "run" || o.command == "info") &&
-                                   floe::apps::is_structure_case(o.file) && !has_scene(o.file)))
+      const bool structure_only = (o.command == "run" || o.command == "info") &&
+                                  floe::apps::is_structure_case(o.file) && !has_scene(o.file);
+      if (structure_only && o.restart)
+        throw std::invalid_argument("--restart: a structure-only case (no subsection Scene) "
+                                    "writes no checkpoints; run it without --restart");
+      if (o.command == "modes" || structure_only)
         return floe::apps::run_structure_command({o.command, o.file, o.overrides, o.json}, argc,
                                                  argv);
       if (o.command == "study")
@@ -323,6 +338,8 @@ int main(int argc, char **argv)
       if (o.command != "run" && o.command != "lab" && o.command != "info" &&
           o.command != "analyse")
         throw std::invalid_argument("unknown command '" + o.command + "' (floe --help)");
+      if (o.restart && o.command != "run")
+        throw std::invalid_argument("--restart continues a run: floe run CASE.prm --restart");
 
       std::ostream &info = o.json ? std::cerr : std::cout;
       CaseParameters c = read_case(o.file, o.overrides);
@@ -359,6 +376,8 @@ int main(int argc, char **argv)
 
       Simulation sim(c, info);
       sim.setup();
+      if (o.restart)
+        sim.restore_checkpoint(); // refused before the run if it cannot be
       sim.print_report(info);
       if (o.command == "info")
         {

@@ -131,7 +131,7 @@ namespace floe::apps
     for (const auto &r : rows)
       {
         const auto &h = r.report.horizontal;
-        csv << r.value << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
+        csv << '"' << r.value << '"' << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
             << r.bonds << ',' << r.steps << ',' << r.time_step << ',' << r.wall << ','
             << r.calibration_wall << ',' << h.maximum << ',' << h.mean_peak << ','
             << h.period_from_peaks << ',' << h.period_from_spectrum << ',' << h.peaks.size()

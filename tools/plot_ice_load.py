@@ -103,7 +103,36 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(d, "ice_load_spectrum.png"))
     plt.close(fig)
-    print(f"plot_ice_load: wrote {d}/ice_load.png and {d}/ice_load_spectrum.png")
+    plot_breaks(d)
+    print(f"plot_ice_load: wrote {d}/ice_load.png, {d}/ice_load_spectrum.png and {d}/ice_breaks.png")
+
+
+def plot_breaks(d):
+    """Where and when bonds broke, in plan view: the failure mode at a glance
+    (circumferential cracks for bending on a cone, a line along the drift for
+    splitting, a band at the front for crushing)."""
+    import h5py
+
+    with h5py.File(os.path.join(d, "series.h5"), "r") as h:
+        if "bond_breaks" not in h or len(h["bond_breaks"]["time"]) == 0:
+            return
+        b = h["bond_breaks"]
+        t, x, y, mode = b["time"][()], b["x"][()], b["y"][()], b["mode"][()]
+    fig, ax = plt.subplots(figsize=(6.4, 5.6), dpi=90)
+    for m, marker, name in ((1, "o", "tension"), (2, "^", "shear")):
+        s = mode == m
+        if s.any():
+            sc = ax.scatter(x[s], y[s], c=t[s], s=4, marker=marker, cmap="viridis",
+                            vmin=t.min(), vmax=t.max(), label=f"{name} ({int(s.sum())})")
+    fig.colorbar(sc, ax=ax, label="time of failure (s)")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m), along the drift")
+    ax.set_ylabel("y (m)")
+    ax.set_title("broken bonds (plan view)", fontsize=10)
+    ax.legend(fontsize=8, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "ice_breaks.png"))
+    plt.close(fig)
 
 
 if __name__ == "__main__":

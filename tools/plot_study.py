@@ -25,10 +25,17 @@ def main():
         sys.exit(f"plot_study: {path} not found; run floe study first")
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    by_diameter = all(abs(float(r["diameter_m"]) - float(r["value"])) < 1e-12
-                      for r in rows if r["value"].replace(".", "", 1).replace("e-", "", 1).isdigit())
+    def number(v):
+        try:
+            return float(v)
+        except ValueError:
+            return None
+
+    by_diameter = all(number(r["value"]) is not None and
+                      abs(float(r["diameter_m"]) - number(r["value"])) < 1e-12 for r in rows)
     x = list(range(len(rows)))
-    labels = [f"{float(r['diameter_m']) * 1e3:.1f} mm" if by_diameter else r["value"] for r in rows]
+    labels = [f"{float(r['diameter_m']) * 1e3:.1f} mm" if by_diameter
+              else (r["value"] if len(r["value"]) <= 16 else r["value"][:14] + "..") for r in rows]
     P = float(rows[0]["measured_max_load_N"]) / 1e3
     T = float(rows[0]["measured_period_s"])
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=120)

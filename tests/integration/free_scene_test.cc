@@ -8,6 +8,7 @@
 #include "lab_support.h"
 
 #include "particles/hydrostatic_water.h"
+#include "simulation/input_error.h"
 
 #include <gtest/gtest.h>
 

@@ -162,7 +162,8 @@ namespace floe::apps
       out << std::right << "\n";
     };
     row("maximum", h.maximum / 1e3, "kN", P / 1e3);
-    row("mean of the peaks", h.mean_peak / 1e3, "kN", 0);
+    if (!h.peaks.empty())
+      row("mean of the peaks", h.mean_peak / 1e3, "kN", 0);
     row("time average", h.mean / 1e3, "kN", 0);
     if (h.peaks.size() >= 3)
       {
@@ -171,9 +172,13 @@ namespace floe::apps
         out << "  period scatter (std/mean) " << 100 * h.period_scatter << "%\n";
       }
     else
-      out << "  period: not periodic (" << h.peaks.size()
-          << " load peak(s); a period needs at least 3)" << (T > 0 ? "; measured " : "")
-          << (T > 0 ? std::to_string(T) + " s" : "") << "\n";
+      {
+        out << "  period: not periodic (" << h.peaks.size()
+            << " load peak(s); a period needs at least 3)";
+        if (T > 0)
+          out << "; measured " << T << " s";
+        out << "\n";
+      }
     out << "  vertical: down " << r.max_downward / 1e3 << " kN, up " << r.max_upward / 1e3
         << " kN; moment " << r.max_moment / 1e3 << " kN m\n";
     out << "  broken bonds: " << r.broken_tension << " tension, " << r.broken_shear << " shear\n";

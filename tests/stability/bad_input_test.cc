@@ -61,6 +61,11 @@ namespace
     {"Poisson's ratio of steel 0.6", "block-on-cantilever", "Structure/Material/Poisson's ratio", "0.6"},
     {"ice inside the structure", "block-on-cantilever", "Specimen/Position", "1.86, 0.02, 0.058"},
     {"hydrostatic water without gravity", "floating-block", "Scene/Effects", "bonds, hydrostatic water"},
+    {"ice thickness between two layer counts", "floating-block", "Ice/Thickness", "0.075"},
+    {"ISO reference without the structure's width", "floating-block", "Field reference/ISO 19906", "cone",
+     "Waterline diameter"},
+    {"unknown calibration method", "floating-block", "Ice/Calibration", "guess"},
+    {"ice thickness in a lab test", "lab-uniaxial", "Ice/Thickness", "0.1"},
     // Written by the test below: a checkpoint cut to half its length.
     {"truncated checkpoint", "lab-uniaxial", "Checkpoint/File", "truncated-checkpoint.h5", nullptr, true},
   };

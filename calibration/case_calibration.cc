@@ -33,6 +33,7 @@ namespace floe::calibration
           {
             LabCalibrationSettings s;
             s.cache_directory = cache_directory;
+            s.moment_contribution = c.ice_moment_contribution;
             const LabCalibrationResult lab = calibrate_by_lab(in, s, log);
             if (!lab.converged)
               throw std::invalid_argument(

@@ -87,6 +87,11 @@ namespace floe::simulation
     prm.declare_entry("Flexural strength", "0.6e6", Double(0),
                       "sigma_b = sigma_f of the ice (Pa): the calibration's target and "
                       "the flexural strength of the ISO 19906 cone loads.");
+    prm.declare_entry("Moment contribution", "0", Double(0, 1),
+                      "Calibration = floe: the bonds' beta (Bonds/Moment contribution) the "
+                      "lab iterates at. 0 (floe's default) reaches the widest sigma_c/sigma_b; "
+                      "a larger beta gives stronger bonds in tension for the same sigma_b "
+                      "(docs/calibration.md, docs/validation.md).");
     prm.declare_entry("Calibration", "none", Selection("none|paper|floe-fit|floe"),
                       "Where the particle parameters come from. none: Particles and Bonds "
                       "as written. paper: eqs 27-32 (LS-DYNA's particles). floe-fit: floe's "
@@ -558,6 +563,7 @@ namespace floe::simulation
     c.ice_properties.compressive_strength = prm.get_double("Compressive strength");
     c.ice_properties.flexural_strength = prm.get_double("Flexural strength");
     c.ice_calibration = prm.get("Calibration");
+    c.ice_moment_contribution = prm.get_double("Moment contribution");
     prm.leave_subsection();
     prm.enter_subsection("Field reference");
     c.field.measured_maximum_load = prm.get_double("Measured maximum load");

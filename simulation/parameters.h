@@ -108,6 +108,7 @@ namespace floe::simulation
     unsigned int sheet_layers = 0;   ///< HCP layers of the sheet (Ice/Thickness > 0)
     particles::IceProperties ice_properties;
     std::string ice_calibration = "none"; ///< none|paper|floe-fit|floe
+    double ice_moment_contribution = 0.0; ///< beta of Calibration = floe
 
     // Field reference: what a field run is compared with (paper §5, ISO 19906)
     struct FieldReference

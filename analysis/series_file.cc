@@ -1,5 +1,7 @@
 #include "analysis/series_file.h"
 
+#include "simulation/quiet_hdf5.h"
+
 #include <hdf5.h>
 
 #include <stdexcept>
@@ -36,12 +38,11 @@ namespace floe::analysis
   SeriesFile::SeriesFile(const std::string &file)
     : file_(file)
   {
-    H5E_auto2_t old_handler;
-    void       *old_data;
-    H5Eget_auto2(H5E_DEFAULT, &old_handler, &old_data);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // our own message instead of HDF5's stack
-    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    H5Eset_auto2(H5E_DEFAULT, old_handler, old_data);
+    hid_t f;
+    {
+      const simulation::QuietHdf5 quiet; // our own message instead of HDF5's stack
+      f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    }
     if (f < 0)
       throw std::runtime_error(file + ": cannot open it as HDF5 (is the run's output there?)");
     const hid_t g = H5Gopen2(f, "series", H5P_DEFAULT);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace floe::apps
@@ -29,16 +30,25 @@ namespace floe::apps
       return total;
     }
 
-    std::string relative(double value, double reference)
-    {
-      if (reference <= 0)
-        return "";
-      std::ostringstream s;
-      s << std::showpos << std::fixed << std::setprecision(1) << 100.0 * (value / reference - 1.0)
-        << "%";
-      return s.str();
-    }
   } // namespace
+
+  std::string relative_error(double value, double reference)
+  {
+    if (reference <= 0)
+      return "-";
+    std::ostringstream s;
+    s << std::showpos << std::fixed << std::setprecision(1) << 100.0 * (value / reference - 1.0)
+      << "%";
+    return s.str();
+  }
+
+  FieldReport report_field_run(const simulation::CaseParameters &c, std::ostream &out)
+  {
+    FieldReport r = analyse_field_run(c);
+    print_field_report(out, r, c);
+    write_field_report(r, c);
+    return r;
+  }
 
   FieldReport analyse_field_run(const simulation::CaseParameters &c)
   {
@@ -115,10 +125,7 @@ namespace floe::apps
             cone.w_T   = c.field.top_diameter;
             cone.alpha = c.field.cone_angle;
             cone.mu    = c.wall_friction;
-            iso::CroasdaleRubble rb; // rubble up to the cone top, as `floe iso cone`
-            rb.h_R   = 0.5 * (cone.w - cone.w_T) * std::tan(cone.alpha * M_PI / 180);
-            rb.theta = std::min(rb.theta, cone.alpha);
-            const auto cr = iso::croasdale(ice, cone, rb);
+            const auto cr = iso::croasdale(ice, cone, iso::rubble_to_cone_top(cone)); // as `floe iso cone`
             const auto ra = iso::ralston(ice, cone, ice.h);
             r.iso_croasdale_H = cr.H;
             r.iso_croasdale_V = cr.V;
@@ -158,7 +165,7 @@ namespace floe::apps
           << " " << std::left << std::setw(4) << unit;
       if (ref > 0)
         out << "  measured " << std::right << std::setw(8) << ref << " " << unit << " ("
-            << relative(value, ref) << ")";
+            << relative_error(value, ref) << ")";
       out << std::right << "\n";
     };
     row("maximum", h.maximum / 1e3, "kN", P / 1e3);

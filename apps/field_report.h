@@ -49,6 +49,12 @@ namespace floe::apps
   /// ice_load_analysis.json and ice_load_spectrum.csv in the output folder.
   void write_field_report(const FieldReport &r, const simulation::CaseParameters &c);
 
+  /// All three above: analyse c's finished run, print, write; returns it.
+  FieldReport report_field_run(const simulation::CaseParameters &c, std::ostream &out);
+
+  /// "+12.3%": value against reference; "-" without a reference (<= 0).
+  std::string relative_error(double value, double reference);
+
   /// Whether the case is a field run (a free scene with a structure).
   inline bool is_field_run(const simulation::CaseParameters &c)
   {

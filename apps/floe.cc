@@ -350,9 +350,7 @@ int main(int argc, char **argv)
           if (!floe::apps::is_field_run(c))
             throw InputError(o.file, "Scene/Effects",
                              "floe analyse reads a field run: Test = none with a structure");
-          const floe::apps::FieldReport r = floe::apps::analyse_field_run(c);
-          floe::apps::print_field_report(info, r, c);
-          floe::apps::write_field_report(r, c);
+          floe::apps::report_field_run(c, info);
           return 0;
         }
       // Subsection Ice: the particle parameters from the ice they stand for.
@@ -404,11 +402,7 @@ int main(int argc, char **argv)
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       print_result(info, r, wall, sim);
       if (floe::apps::is_field_run(c))
-        {
-          const floe::apps::FieldReport fr = floe::apps::analyse_field_run(c);
-          floe::apps::print_field_report(info, fr, c);
-          floe::apps::write_field_report(fr, c);
-        }
+        floe::apps::report_field_run(c, info);
       if (o.json)
         std::cout << result_json(r, sim, wall).str() << std::endl;
       return 0;

@@ -217,15 +217,12 @@ namespace floe::apps
       const bool        do_c = method != "ralston", do_r = method != "croasdale";
       const double      v    = num("--v", false, 0.0);
 
-      fi::CroasdaleRubble rb;
-      const double pi = 3.14159265358979323846;
+      fi::CroasdaleRubble rb = fi::rubble_to_cone_top(c);
       if (do_c)
         {
-          const bool   have_top = c.w_T > 0;
-          const double to_top   = 0.5 * (c.w - c.w_T) * std::tan(c.alpha * pi / 180);
-          rb.h_R      = num("--hR", !have_top, to_top);
+          rb.h_R      = num("--hR", !(c.w_T > 0), rb.h_R);
           rb.porosity = num("--porosity", false, rb.porosity);
-          rb.theta    = num("--theta", false, std::min(rb.theta, c.alpha));
+          rb.theta    = num("--theta", false, rb.theta);
           rb.phi      = num("--phi", false, rb.phi);
           rb.mu_i     = num("--mu-i", false, rb.mu_i);
           rb.cohesion = num("--cohesion", false, rb.cohesion);

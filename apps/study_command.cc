@@ -29,15 +29,6 @@ namespace floe::apps
       FieldReport report;
     };
 
-    std::string error(double value, double reference)
-    {
-      if (reference <= 0 || value <= 0)
-        return "-";
-      std::ostringstream s;
-      s << std::showpos << std::fixed << std::setprecision(1) << 100 * (value / reference - 1) << "%";
-      return s.str();
-    }
-
     std::vector<std::string> split_and(const std::string &s)
     {
       std::vector<std::string> out;
@@ -109,9 +100,7 @@ namespace floe::apps
         row.bonds = sim.report().n_bonds;
         row.steps = sim.step_number();
         row.time_step = sim.report().time_step;
-        row.report = analyse_field_run(c);
-        print_field_report(std::cout, row.report, c);
-        write_field_report(row.report, c);
+        row.report = report_field_run(c, std::cout);
         rows.push_back(row);
         last = c;
       }
@@ -139,9 +128,9 @@ namespace floe::apps
         md << std::setprecision(4) << "| " << r.value << " | " << r.diameter * 1e3 << " | "
            << r.layers << " | " << r.particles << " | " << r.steps << " | " << std::fixed
            << std::setprecision(0) << r.wall << std::defaultfloat << std::setprecision(4) << " | "
-           << h.maximum / 1e3 << " | " << error(h.maximum, P) << " | " << h.mean_peak / 1e3
+           << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | " << h.mean_peak / 1e3
            << " | " << h.period_from_peaks << " | " << h.period_from_spectrum << " | "
-           << error(h.period_from_peaks, T) << " |\n";
+           << (h.period_from_peaks > 0 ? relative_error(h.period_from_peaks, T) : "-") << " |\n";
       }
     std::ofstream(o.directory + "/study.md") << md.str();
     std::cout << "\n" << md.str() << "\nwritten: " << o.directory << "/study.csv, "

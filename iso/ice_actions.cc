@@ -1,6 +1,7 @@
 // ISO 19906 ice actions; sources and derivations in docs/iso.md.
 #include "iso/ice_actions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -87,6 +88,14 @@ namespace floe::iso
     return std::pow(ice.E * ice.h * ice.h * ice.h /
                       (12.0 * ice.rho_w * ice.g * (1.0 - ice.nu * ice.nu)),
                     0.25);
+  }
+
+  CroasdaleRubble rubble_to_cone_top(const Cone &cone)
+  {
+    CroasdaleRubble rb;
+    rb.h_R   = 0.5 * (cone.w - cone.w_T) * std::tan(cone.alpha * M_PI / 180.0);
+    rb.theta = std::min(rb.theta, cone.alpha);
+    return rb;
   }
 
   CroasdaleResult croasdale(const IceSheet &ice, const Cone &cone, const CroasdaleRubble &rb)

@@ -137,6 +137,11 @@ namespace floe::iso
   /// The cone's waterline diameter w is the structure width.
   CroasdaleResult croasdale(const IceSheet &ice, const Cone &cone, const CroasdaleRubble &rubble);
 
+  /// Croasdale's default rubble for a cone: ride-up and rubble up to the
+  /// cone's top, h_R = (w - w_T)/2 tan(alpha) (needs w_T > 0), the rubble
+  /// slope no steeper than the cone.
+  CroasdaleRubble rubble_to_cone_top(const Cone &cone);
+
   /// Ralston's yield criterion constant Y (Ralston 1977).
   enum class RalstonYield
   {

@@ -11,12 +11,7 @@ import json
 import os
 import sys
 
-import debian_python  # noqa: E402,F401  (re-executes under Debian's python3 if needed)
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import output_dir_and_title, plt  # noqa: E402
 
 
 def load_history(d, analysis):
@@ -36,10 +31,7 @@ def load_history(d, analysis):
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    d = sys.argv[1]
-    title = sys.argv[sys.argv.index("--title") + 1] if "--title" in sys.argv else None
+    d, title = output_dir_and_title(__doc__)
     path = os.path.join(d, "ice_load_analysis.json")
     if not os.path.exists(path):
         sys.exit(f"plot_ice_load: {path} not found; run floe run (or floe analyse) on the case first")

@@ -7,19 +7,11 @@ import csv
 import os
 import sys
 
-import debian_python  # noqa: E402,F401  (re-executes under Debian's python3 if needed)
-
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import output_dir_and_title, plt  # noqa: E402
 
 
 def main():
-    if len(sys.argv) < 2:
-        sys.exit(__doc__)
-    d = sys.argv[1]
-    title = sys.argv[sys.argv.index("--title") + 1] if "--title" in sys.argv else None
+    d, title = output_dir_and_title(__doc__)
     path = os.path.join(d, "study.csv")
     if not os.path.exists(path):
         sys.exit(f"plot_study: {path} not found; run floe study first")

@@ -268,11 +268,15 @@ namespace floe::contact
               hist[slot].normal = nrm;
               p.force[i] += res.force_on_j;
               p.torque[i] += lever.cross(res.force_on_j);
+              p.viscous_force[i] += res.viscous_on_j;
+              p.viscous_torque[i] += lever.cross(res.viscous_on_j);
               contacts_[i][k] = {res.force_on_j, c.cp.point, c.cp.weights, c.triangle,
                                  res.force_on_j.dot(nrm), delta};
               ++k;
               e_el += res.elastic_energy;
-              e_diss += res.dissipated;
+              // The surface moves at v_surface through the step (as a wall):
+              // the other half of the dashpot's work on it (contact/walls.cc).
+              e_diss += res.dissipated + 0.5 * dt * res.viscous_on_j.dot(v_surface);
             }
           for (int s = 0; s < max_contacts; ++s)
             {

@@ -35,6 +35,7 @@ namespace floe::contact
       }
     t0_       = t_n;
     duration_ = 0.0;
+    work_     = 0.0;
   }
 
   void SurfaceCoupling::particle_substep(particles::ParticleStorage &p,
@@ -51,8 +52,13 @@ namespace floe::contact
       }
     contact_.compute(p, law, dt, energy);
     const auto &f = contact_.node_forces();
+    double power = 0.0;
     for (std::size_t k = 0; k < impulse_.size(); ++k)
-      impulse_[k] += dt * f[k];
+      {
+        impulse_[k] += dt * f[k];
+        power += f[k].dot(v0_[k]);
+      }
+    work_ += dt * power;
     duration_ += dt;
   }
 
@@ -63,6 +69,7 @@ namespace floe::contact
     for (std::size_t k = 0; k < impulse_.size(); ++k)
       for (int d = 0; d < 3; ++d)
         out[3 * k + d] = inv * impulse_[k][d];
+    work_ = 0.0; // handed over: the structure's step takes it now
   }
 
   Vec3 SurfaceCoupling::step_impulse() const
@@ -80,6 +87,7 @@ namespace floe::contact
     w.put(prefix + "/impulse", impulse_);
     w.put(prefix + "/step_start", t0_);
     w.put(prefix + "/step_duration", duration_);
+    w.put(prefix + "/step_work", work_);
     w.put(prefix + "/position", triangles_.position);
     w.put(prefix + "/velocity", triangles_.velocity);
     contact_.save(w, prefix + "/contact");
@@ -94,6 +102,7 @@ namespace floe::contact
     r.get(prefix + "/impulse", impulse_, n);
     t0_       = r.get_double(prefix + "/step_start");
     duration_ = r.get_double(prefix + "/step_duration");
+    work_     = r.get_double(prefix + "/step_work");
     r.get(prefix + "/position", triangles_.position, n);
     r.get(prefix + "/velocity", triangles_.velocity, n);
     contact_.restore(r, prefix + "/contact", n_particles);

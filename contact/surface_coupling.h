@@ -42,6 +42,13 @@ namespace floe::contact
     Vec3 moment_about(const Vec3 &o) const { return contact_.moment_about(o); }
     /// Impulse delivered to the structure since begin_step (N s).
     Vec3 step_impulse() const;
+    /// Work the particles have done on the surface since begin_step and
+    /// not yet handed over by end_step (J),
+    /// sum over substeps of dt f_node.v_node: energy the particles have
+    /// given up that reaches the structure only at end_step (as the work of
+    /// the step's mean load, Structure::advance_with_mean_load). The energy
+    /// ledger holds it between the two.
+    double step_work() const { return work_; }
     const SurfaceContact  &contact() const { return contact_; }
     const TriangleSurface &triangles() const { return triangles_; }
     const std::string &name() const { return triangles_.name; }
@@ -58,6 +65,6 @@ namespace floe::contact
     TriangleSurface            triangles_;
     SurfaceContact             contact_;
     std::vector<Vec3>          x0_, v0_, impulse_;
-    double t0_ = 0.0, duration_ = 0.0;
+    double t0_ = 0.0, duration_ = 0.0, work_ = 0.0;
   };
 } // namespace floe::contact

@@ -69,11 +69,16 @@ namespace floe::contact
             law.evaluate(delta, nrm, v_rel, p.mass(i), r, dt, w.history[i]);
           p.force[i] += c.force_on_j;
           p.torque[i] += -lever * nrm.cross(c.force_on_j);
+          p.viscous_force[i] += c.viscous_on_j;
+          p.viscous_torque[i] += -lever * nrm.cross(c.viscous_on_j);
           fx -= c.force_on_j.x();
           fy -= c.force_on_j.y();
           fz -= c.force_on_j.z();
           e_el += c.elastic_energy;
-          e_diss += c.dissipated;
+          // The wall moves at its own velocity through the step, so the
+          // dashpot's work on it is whole here: -dt F_v.((v_old + v_new)/2 - v_w)
+          // = (the law's half) + dt/2 F_v.v_w - (the integrator's half).
+          e_diss += c.dissipated + 0.5 * dt * c.viscous_on_j.dot(w.velocity);
         }
       w.reaction   = Vec3(fx, fy, fz);
       w.n_contacts = contacts;

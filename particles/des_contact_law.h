@@ -26,11 +26,22 @@ namespace floe::particles
 
   /// What one evaluation returns: the force on the *second* body (j, or the
   /// particle for a wall) and the energy bookkeeping of the step.
+  ///
+  /// The dashpots' work is booked in two halves (docs/theory.md, "Energy
+  /// bookkeeping"). Symplectic Euler changes the kinetic energy by
+  /// dt F.(v_old + v_new)/2, so a viscous force F_v takes
+  /// -dt F_v.(v_old + v_new)/2 from the motion, not -dt F_v.v_old: with a
+  /// strong dashpot (c dt/m = 0.24 for ice on steel, eq 9) booking the old
+  /// velocity alone overstates the loss by c dt/(2m) of it. `dissipated`
+  /// holds friction and the old-velocity half; the caller adds viscous_on_j
+  /// (and its torque) to ParticleStorage::viscous_force/viscous_torque, and
+  /// the integrator books the new-velocity half after the step.
   struct ContactResult
   {
     Vec3   force_on_j;      ///< total contact force acting on body j
+    Vec3   viscous_on_j;    ///< its dashpot part (normal and, while sticking, tangential)
     double elastic_energy;  ///< normal + tangential spring energy
-    double dissipated;      ///< dashpot + friction work lost this step
+    double dissipated;      ///< friction work + -dt/2 viscous_on_j.v_rel of this step
   };
 
   /// Linear DES law. Inline and branch-light: it is called once per pair
@@ -83,10 +94,11 @@ namespace floe::particles
       // is never attractive (compression only).
       const double fn_spring = kn * delta;
       double       fn        = fn_spring - cn * vn;
-      double       diss      = 0.0;
       if (fn < 0.0)
         fn = 0.0;
-      diss += (fn_spring - fn) * vn * dt; // work of the (clipped) dashpot
+      // The (clipped) dashpot's force on j: what is left of fn after the spring.
+      Vec3   viscous = (fn - fn_spring) * n;
+      double diss    = 0.0;
 
       // Tangential spring history: keep it in the tangent plane with its
       // length (rigid rotation of the contact frame), then add v_t dt.
@@ -123,10 +135,12 @@ namespace floe::particles
           ft_spring = ft;
         }
       else
-        diss += ct * vt.squaredNorm() * dt;
+        viscous -= ct * vt; // sticking: the tangential dashpot acts
 
       ContactResult r;
       r.force_on_j     = fn * n + ft;
+      r.viscous_on_j   = viscous;
+      diss -= 0.5 * dt * viscous.dot(v_rel); // the old-velocity half
       r.elastic_energy = 0.5 * kn * delta * delta +
                          0.5 * ft_spring.squaredNorm() / kt;
       r.dissipated     = diss;

@@ -13,6 +13,8 @@ namespace floe::particles
     angular_velocity.push_back(Vec3::Zero());
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
+    viscous_force.push_back(Vec3::Zero());
+    viscous_torque.push_back(Vec3::Zero());
     radius.push_back(r);
     mass_dem.push_back(m_dem);
     mass_sph.push_back(m_sph);
@@ -42,6 +44,8 @@ namespace floe::particles
       {
         force[i].setZero();
         torque[i].setZero();
+        viscous_force[i].setZero();
+        viscous_torque[i].setZero();
       }
   }
 
@@ -72,11 +76,11 @@ namespace floe::particles
   }
 
   double advance_symplectic_euler(ParticleStorage &p, const Vec3 &gravity,
-                                  double dt)
+                                  double dt, double *viscous_dissipated)
   {
     const std::size_t n          = p.n_particles();
-    double            max_step2  = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : max_step2)
+    double            max_step2  = 0.0, viscous_power = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_step2) reduction(+ : viscous_power)
     for (std::size_t i = 0; i < n; ++i)
       {
         // eq 6: v_{n+1} = v_n + a dt ; eq 5: omega_{n+1} = omega_n + alpha dt.
@@ -85,11 +89,16 @@ namespace floe::particles
         if (p.inv_mass[i] > 0.0)
           p.velocity[i] += (p.force[i] * p.inv_mass[i] + gravity) * dt;
         p.angular_velocity[i] += p.torque[i] * (p.inv_inertia[i] * dt);
+        viscous_power += p.viscous_force[i].dot(p.velocity[i]) +
+                         p.viscous_torque[i].dot(p.angular_velocity[i]);
         // eq 8: x_{n+1} = x_n + v_{n+1} dt
         const Vec3 dx = p.velocity[i] * dt;
         p.position[i] += dx;
         max_step2 = std::max(max_step2, dx.squaredNorm());
       }
+    // The new-velocity half of the dashpots' work (ContactResult).
+    if (viscous_dissipated)
+      *viscous_dissipated = -0.5 * dt * viscous_power;
     return std::sqrt(max_step2);
   }
 } // namespace floe::particles

@@ -57,6 +57,8 @@ namespace floe::particles
     std::vector<std::int32_t>  bond_of_pair_;
     std::vector<Vec3>          xi_;
     std::vector<Vec3>          force_j_, torque_i_, torque_j_;
+    /// The dashpot share of force_j_ and of the two torques (ContactResult).
+    std::vector<Vec3>          viscous_j_, viscous_torque_i_, viscous_torque_j_;
     /// 1 while the pair touches (its force entries are valid), else 0.
     std::vector<std::uint8_t>  active_;
     // Transposed incidence: pairs in which a particle is the second member.
@@ -121,6 +123,9 @@ namespace floe::particles
             // Force on i is -F_j at +li n; on j is F_j at -lj n.
             torque_i_[k] = -li * nrm.cross(r.force_on_j);
             torque_j_[k] = -lj * nrm.cross(r.force_on_j);
+            viscous_j_[k]        = r.viscous_on_j;
+            viscous_torque_i_[k] = -li * nrm.cross(r.viscous_on_j);
+            viscous_torque_j_[k] = -lj * nrm.cross(r.viscous_on_j);
             e_el += r.elastic_energy;
             e_diss += r.dissipated;
           }
@@ -130,12 +135,14 @@ namespace floe::particles
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero(), fv = Vec3::Zero(), tv = Vec3::Zero();
         for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
           if (active_[k])
             {
               f -= force_j_[k];
               t += torque_i_[k];
+              fv -= viscous_j_[k];
+              tv += viscous_torque_i_[k];
             }
         for (std::uint32_t s = as_second_start_[i]; s < as_second_start_[i + 1]; ++s)
           {
@@ -144,10 +151,14 @@ namespace floe::particles
               {
                 f += force_j_[k];
                 t += torque_j_[k];
+                fv += viscous_j_[k];
+                tv += viscous_torque_j_[k];
               }
           }
         p.force[i] += f;
         p.torque[i] += t;
+        p.viscous_force[i] += fv;
+        p.viscous_torque[i] += tv;
       }
     if (energy)
       {

@@ -41,6 +41,10 @@ namespace floe::particles
     Vec3   angular_momentum() const;
 
     std::vector<Vec3>   position, velocity, angular_velocity, force, torque;
+    /// The dashpot share of force and torque (already included in them):
+    /// the integrator books its work at the step's new velocities
+    /// (ContactResult, docs/theory.md "Energy bookkeeping").
+    std::vector<Vec3>   viscous_force, viscous_torque;
     std::vector<double> radius, mass_dem, mass_sph, inv_mass, inv_inertia;
     std::vector<int>    material_id;
   };

@@ -27,7 +27,7 @@ namespace floe::simulation
     using particles::Vec3;
 
     /// Bumped when the layout changes; a checkpoint of another format is refused.
-    constexpr std::int64_t format_version = 1;
+    constexpr std::int64_t format_version = 2; // 2: structure/damping_dissipated, coupling step_work
 
     class Hdf5Writer : public particles::StateWriter
     {

@@ -434,7 +434,9 @@ namespace floe::simulation
           velocity_before_.assign(particles_.velocity.begin(), particles_.velocity.end());
           spin_before_.assign(particles_.angular_velocity.begin(), particles_.angular_velocity.end());
         }
-      last_step_max_ = particles::advance_symplectic_euler(particles_, gravity_, dt_);
+      double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)
+      last_step_max_ = particles::advance_symplectic_euler(particles_, gravity_, dt_, &viscous);
+      dissipated_ += viscous;
       if (pusher_ != npos_wall && par_.pusher_ramp_time > 0.0)
         walls_[pusher_].velocity = driver_velocity();
       walls_.advance(dt_);
@@ -444,13 +446,14 @@ namespace floe::simulation
     if (structure_ && ++substep_ == par_.coupling_substeps)
       {
         // DESIGN.md "One coupling step": the structure advances with the
-        // mean contact force of its k particle substeps.
+        // mean contact force of its k particle substeps, as the mean load
+        // of its step (so that it takes the work of that load exactly).
         dealii::TimerOutput::Scope s(timers, "structure");
         for (auto &c : couplings_)
           c->end_step();
         structure_->clear_load();
         structure_->apply_surface_forces();
-        structure_->advance();
+        structure_->advance_with_mean_load();
         substep_ = 0;
       }
   }
@@ -485,7 +488,14 @@ namespace floe::simulation
       e.wall_work += walls_[k].work;
     e.wall_work += band_.work(); // the driver band's work, booked like a wall's
     if (structure_)
-      e.structure = structure_->energies().total();
+      {
+        // With the particles' work of the coupling step under way, which
+        // reaches the structure at the step's end (SurfaceCoupling::step_work).
+        e.structure = structure_->energies().total();
+        for (const auto &c : couplings_)
+          e.structure += c->step_work();
+        e.structure_damped = structure_->damping_dissipated();
+      }
     return e;
   }
 
@@ -564,7 +574,7 @@ namespace floe::simulation
           }
         if (out_->ice_load_csv.is_open())
           out_->ice_load_csv << '\n';
-        row.push_back(e.structure);
+        row.insert(row.end(), {e.structure, e.structure_damped});
         for (unsigned k = 0; k < structure_->monitors().size(); ++k)
           {
             const auto u = structure_->monitor_value(structure_->displacement(), k);
@@ -728,8 +738,8 @@ namespace floe::simulation
                 out_->ice_load_csv << ',' << c->name() << q;
             out_->ice_load_csv << '\n';
           }
-        columns.push_back("structure_energy");
-        units.push_back("J");
+        columns.insert(columns.end(), {"structure_energy", "structure_damping_energy"});
+        units.insert(units.end(), {"J", "J"});
         for (const auto &m : structure_->monitors())
           for (const char *q : {"_ux", "_uy", "_uz"})
             {

@@ -35,7 +35,10 @@ namespace floe::simulation
   struct EnergyBudget
   {
     double kinetic = 0, bond = 0, contact = 0, wall_contact = 0, gravity = 0;
-    double structure = 0; ///< kinetic + strain energy of the FE structure
+    /// Kinetic + strain energy of the FE structure, plus the work the
+    /// particles did on its surfaces in the coupling step under way.
+    double structure = 0;
+    double structure_damped = 0; ///< what its Rayleigh damping took
     double dissipated = 0, released_by_breaks = 0, wall_work = 0;
     /// Hydrostatic water: buoyancy potential, and the energy the drag took
     /// (particles/hydrostatic_water.h).
@@ -49,7 +52,8 @@ namespace floe::simulation
     /// an exact integrator; the stability suite bounds it.
     double imbalance(double initial) const
     {
-      return total() + dissipated + released_by_breaks + water_drag - initial - wall_work;
+      return total() + dissipated + released_by_breaks + water_drag + structure_damped - initial -
+             wall_work;
     }
   };
 

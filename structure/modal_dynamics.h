@@ -69,6 +69,23 @@ namespace floe::structure
       q = rhs_;
     }
 
+    /// One step with p = Phi^T f_bar, the mean modal force over the step,
+    /// in the implicit midpoint form (Structure::advance_with_mean_load):
+    ///   (4/dt^2 + 2 c/dt + w^2) dq = 2 p + 4/dt q' - 2 w^2 q,
+    /// c = 2 zeta w; q' becomes 2 dq/dt - q', q'' the step's mean. Returns
+    /// the damping's take of the step, sum c dq^2/dt. No allocation.
+    double advance_with_mean_load(const Eigen::VectorXd &p)
+    {
+      rhs_ = (2.0 * p.array() + a2_ * qd.array() - 2.0 * omega2_.array() * q.array()) /
+             effective_.array(); // dq
+      const double damped = (damping_.array() * rhs_.array().square()).sum() / dt_;
+      q += rhs_;
+      previous_ = qd;
+      qd        = a1_ * rhs_ - previous_;
+      qdd       = (qd - previous_) / dt_;
+      return damped;
+    }
+
     Eigen::VectorXd q, qd, qdd;
 
   private:

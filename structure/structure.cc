@@ -515,6 +515,61 @@ namespace floe::structure
       update_surfaces();
   }
 
+  void Structure::advance_with_mean_load()
+  {
+    TimerOutput::Scope t(timer_, "advance");
+    switch (prm_.model)
+      {
+        case Model::rigid:
+          break;
+        case Model::elastic:
+          advance_elastic_mean_load();
+          break;
+        case Model::modal:
+          advance_modal_mean_load();
+          break;
+      }
+    time_ += dt_;
+    if (prm_.model != Model::rigid)
+      update_surfaces();
+  }
+
+  // K_eff du = 2 f + M (4/dt v) - 2 K u, with K_eff = 4/dt^2 M + K + 2/dt C
+  // (advance_elastic's): twice the midpoint equations written for
+  // du = u_{n+1} - u_n (C v_bar = C du/dt, so C leaves the right side).
+  void Structure::advance_elastic_mean_load()
+  {
+    constraints_.set_zero(load_);
+    w1_.equ(4.0 / dt_, v_);
+    mass_.vmult(rhs_, w1_);
+    w2_.equ(2.0, u_);
+    stiffness_.vmult(tmp_, w2_);
+    rhs_.add(-1.0, tmp_);
+    rhs_.add(2.0, load_);
+    constraints_.set_zero(rhs_);
+    effective_solver_->solve(tmp_, rhs_); // tmp = du
+    constraints_.set_zero(tmp_);
+    if (alpha_ != 0.0 || beta_ != 0.0)
+      damping_dissipated_ += (alpha_ * mass_.matrix_norm_square(tmp_) +
+                              beta_ * stiffness_.matrix_norm_square(tmp_)) / dt_;
+    u_.add(1.0, tmp_);
+    // v_{n+1} = 2 du/dt - v_n; a = (v_{n+1} - v_n)/dt, the step's mean.
+    w1_ = v_;
+    v_.sadd(-1.0, 2.0 / dt_, tmp_);
+    a_.equ(1.0 / dt_, v_);
+    a_.add(-1.0 / dt_, w1_);
+  }
+
+  void Structure::advance_modal_mean_load()
+  {
+    const Eigen::Index N = modal_.n_modes();
+    Eigen::VectorXd   &p = modal_force_;
+    for (Eigen::Index i = 0; i < N; ++i)
+      p[i] = modes_.shapes[i] * load_;
+    damping_dissipated_ += modal_.advance_with_mean_load(p);
+    rebuild_from_modes();
+  }
+
   // Newmark: rhs = f + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a);
   // with gamma = 1/2, beta = 1/4: a3 = a4 = 1, a5 = 0.
   void Structure::advance_elastic()
@@ -657,6 +712,7 @@ namespace floe::structure
     put_vector(w, prefix + "/load", load_);
     w.put(prefix + "/time", time_);
     w.put(prefix + "/time_step", dt_);
+    w.put(prefix + "/damping_dissipated", damping_dissipated_);
     const auto eig = [](const Eigen::VectorXd &v) {
       return std::vector<double>(v.data(), v.data() + v.size());
     };
@@ -672,6 +728,7 @@ namespace floe::structure
     get_vector(r, prefix + "/acceleration", a_);
     get_vector(r, prefix + "/load", load_);
     time_ = r.get_double(prefix + "/time");
+    damping_dissipated_ = r.get_double(prefix + "/damping_dissipated");
     if (r.get_double(prefix + "/time_step") != dt_)
       throw particles::StateError("'" + prefix + "/time_step': the structure's step differs "
                                   "from this run's");

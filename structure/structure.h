@@ -129,6 +129,21 @@ namespace floe::structure
     /// K_eff u_{n+1} = rhs, modal advances the modal coordinates, rigid
     /// only advances the time. Updates the contact surfaces. No allocation.
     void advance();
+    /// One step to t + dt with the current load taken as the *mean* load
+    /// over the step, f_bar (the coupling's impulse / dt), in the implicit
+    /// midpoint form of the same average-acceleration scheme:
+    ///   M (v_{n+1} - v_n)/dt + C v_bar + K u_bar = f_bar,
+    ///   (u_{n+1} - u_n)/dt = v_bar,   u_bar, v_bar the step's means.
+    /// Its energy identity is exact, E_{n+1} - E_n = f_bar.(u_{n+1} - u_n)
+    /// - dt v_bar^T C v_bar, so the structure takes exactly the work of the
+    /// load it was handed; advance() instead averages the endpoint loads
+    /// f_n and f_{n+1}, half a step behind a load that is a step mean. The
+    /// acceleration kept is the step's mean, (v_{n+1} - v_n)/dt. Same
+    /// K_eff, no allocation. The Rayleigh damping's take is summed into
+    /// damping_dissipated().
+    void advance_with_mean_load();
+    /// Energy the Rayleigh damping took in advance_with_mean_load steps (J).
+    double damping_dissipated() const { return damping_dissipated_; }
     double time() const { return time_; }
     /// Static solution K u = f of the current load (for tests and initial
     /// states).
@@ -167,6 +182,8 @@ namespace floe::structure
     void factorise();
     void advance_elastic();
     void advance_modal();
+    void advance_elastic_mean_load();
+    void advance_modal_mean_load();
     void setup_modal();
     void rebuild_from_modes();
     void update_surfaces();
@@ -188,6 +205,7 @@ namespace floe::structure
 
     Vector u_, v_, a_, load_, rhs_, w1_, w2_, tmp_;
     double dt_ = 0.0, factorised_dt_ = -1.0, time_ = 0.0;
+    double damping_dissipated_ = 0.0;
 
     NaturalModes modes_;
     ModalDynamics modal_;

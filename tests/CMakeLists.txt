@@ -104,6 +104,9 @@ target_link_libraries(floe_coupling_tests floe_simulation floe_contact)
 # The ice sheet against the cone at 5 x the ice speed (stability suite).
 floe_structure_test(floe_stability_impact_tests stability 600 stability/sheet_impact_test.cc)
 target_link_libraries(floe_stability_impact_tests floe_simulation floe_analysis floe_calibration)
+# The block dropped onto the elastic cantilever (stability suite).
+floe_structure_test(floe_stability_drop_tests stability 600 stability/block_drop_test.cc)
+target_link_libraries(floe_stability_drop_tests floe_simulation floe_analysis)
 
 # Water (issue 4): SPH kernels/EOS, hydrostatic model, SPH water scenes.
 floe_particle_test(floe_sph_tests unit unit/sph_test.cc)

@@ -124,7 +124,9 @@ namespace floe::test
           dissipated += e.dissipated;
           contact_elastic = e.elastic;
         }
-      last_step_max = particles::advance_symplectic_euler(p, gravity, dt);
+      double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)
+      last_step_max = particles::advance_symplectic_euler(p, gravity, dt, &viscous);
+      dissipated += viscous;
       if (use_walls)
         walls.advance(dt);
       time += dt;

@@ -53,7 +53,9 @@ namespace floe::test
         sph.compute(p, dt, last_step_max);
       if (hydrostatic)
         hydrostatic->compute(p, gravity);
-      last_step_max = particles::advance_symplectic_euler(p, gravity, dt);
+      double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)
+      last_step_max = particles::advance_symplectic_euler(p, gravity, dt, &viscous);
+      dissipated += viscous;
       if (use_walls)
         walls.advance(dt);
       time += dt;

@@ -12,8 +12,10 @@
 //  - held + lost (the contacts' dashpots and friction, released bonds, the
 //    structure's Rayleigh damping) stays within 2% of the initial energy;
 //  - every position and velocity is finite.
-// Three runs: one particle step per structure step (k = 1) and the case's
-// k = 10, undamped, and k = 10 with the case's 2% Rayleigh damping. Before
+// Four runs: one particle step per structure step (k = 1) and the case's
+// k = 10, undamped, and k = 10 with the case's 2% Rayleigh damping; and the
+// steel-stiff contact against soft ice (below), where the surface contact
+// sets the critical step. Before
 // the two fixes of docs/reliability.md ("The block on the plate") the
 // balance was +4.4% (k = 1) and +7.5% (k = 10).
 #include "analysis/series_file.h"
@@ -31,7 +33,10 @@ namespace
 {
   struct DropCase
   {
-    const char *substeps, *damping_ratio;
+    const char *name, *substeps, *damping_ratio;
+    const char *bond_modulus = "755e6"; ///< the case's ice
+    const char *lowest_centre = "0.065"; ///< 5 mm above the beam
+    const char *end_time = "0.1";
   };
 
   class BlockDrop : public ::testing::TestWithParam<DropCase>
@@ -40,16 +45,23 @@ namespace
   TEST_P(BlockDrop, EnergyBalanceClosesWithinTwoPercent)
   {
     const DropCase k = GetParam();
-    const floe::test::TempDir dir(std::string("block-drop-") + k.substeps + "-" + k.damping_ratio);
-    auto c = floe::test::quiet_case(FLOE_SOURCE_DIR "/cases/block-on-cantilever/case.prm",
-                                    {{"Coupling/Substeps", k.substeps},
-                                     {"Structure/Damping/Damping ratio", k.damping_ratio},
-                                     {"Time/End time", "0.1"}},
-                                    dir);
+    const floe::test::TempDir dir(std::string("block-drop-") + k.name);
+    auto c = floe::test::quiet_case(
+      FLOE_SOURCE_DIR "/cases/block-on-cantilever/case.prm",
+      {{"Coupling/Substeps", k.substeps},
+       {"Structure/Damping/Damping ratio", k.damping_ratio},
+       {"Bonds/Bond modulus", k.bond_modulus},
+       {"Specimen/Position", std::string("1.86, 0.02, ") + k.lowest_centre},
+       {"Time/End time", k.end_time}},
+      dir);
     c.structure.mesh_directory = dir.path();
     std::ostringstream info;
     floe::simulation::Simulation sim(c, info);
     sim.setup();
+    if (std::string(k.name) == "soft_ice")
+      // The point of the case: the steel contact (f_s k_n) is the stiffest
+      // spring of the scene and sets the step, not the bonds.
+      EXPECT_EQ(sim.report().critical.limited_by, "walls");
     sim.run();
 
     const floe::analysis::SeriesFile s(dir.path() + "/series.h5");
@@ -75,9 +87,9 @@ namespace
     const double structure_peak = *std::max_element(s.column("structure_energy").begin(),
                                                     s.column("structure_energy").end());
     if (std::getenv("FLOE_TEST_VERBOSE"))
-      std::printf("  [floe] block drop, k = %s, zeta = %s: released %.4g J, held - initial at "
+      std::printf("  [floe] block drop %s: released %.4g J, held - initial at "
                   "most %+.4f of it, worst closure %+.4f, structure took up to %.3g J\n",
-                  k.substeps, k.damping_ratio, released, worst_gain, worst_closure,
+                  k.name, released, worst_gain, worst_closure,
                   structure_peak);
     EXPECT_LT(worst_gain, 0.02) << "the block and beam gained energy nobody put in";
     EXPECT_LT(std::abs(worst_closure), 0.02);
@@ -92,12 +104,16 @@ namespace
       }
   }
 
+  // soft_ice: steel-stiff contact against soft ice (the issue's "E = 210 GPa
+  // structure, f_s = 152.38 against soft ice"): bonds ten times softer than
+  // the case's (Bond modulus 75.5 MPa), dropped 55 mm (1.0 m/s at impact).
   INSTANTIATE_TEST_SUITE_P(Stability, BlockDrop,
-                           ::testing::Values(DropCase{"1", "0"}, DropCase{"10", "0"},
-                                             DropCase{"10", "0.02"}),
+                           ::testing::Values(DropCase{"k1_undamped", "1", "0"},
+                                             DropCase{"k10_undamped", "10", "0"},
+                                             DropCase{"k10_damped", "10", "0.02"},
+                                             DropCase{"soft_ice", "10", "0.02", "75.5e6", "0.115",
+                                                      "0.13"}),
                            [](const ::testing::TestParamInfo<DropCase> &i) {
-                             return std::string("k") + i.param.substeps +
-                                    (std::string(i.param.damping_ratio) == "0" ? "_undamped"
-                                                                               : "_damped");
+                             return std::string(i.param.name);
                            });
 } // namespace

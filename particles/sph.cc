@@ -187,6 +187,9 @@ namespace floe::particles
     const double      c     = par_.eos.sound_speed;
     const double      alpha = par_.alpha, beta = par_.beta;
     constexpr std::uint8_t boundary = std::uint8_t(SphKind::boundary);
+    // Artificial stress: R = eps |p| for p < 0, scaled by (W(r)/W(dp))^4.
+    const double eps      = par_.artificial_stress;
+    const double inv_w_dp = eps > 0.0 ? 1.0 / Kernel::value(par_.particle_spacing, h) : 0.0;
 #pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -196,6 +199,11 @@ namespace floe::particles
         const Vec3   xi = p.position[i], vi = p.velocity[i];
         const double mi = p.mass_sph[i], rhoi = density_[i], pi = pressure_[i];
         const double Vi = mi / rhoi;
+        // Water only: the DS parts keep the paper's model (their lattice
+        // neighbours sit at dp, where the term would take 20% of the tension
+        // they carry, Fig 8).
+        constexpr std::uint8_t ds = std::uint8_t(SphKind::ds);
+        const double Ri = pi < 0.0 && ki != ds ? -eps * pi : 0.0;
         Vec3 f = Vec3::Zero();
         for (std::uint32_t k = full_start_[i]; k < full_start_[i + 1]; ++k)
           {
@@ -210,7 +218,14 @@ namespace floe::particles
             const Vec3   gradW = (Kernel::derivative(dist, h) / dist) * r; // grad_i W_ij
             const double mj = p.mass_sph[j], rhoj = density_[j];
             // Pressure (symmetric, momentum-conserving volume form).
-            double coef = -Vi * (mj / rhoj) * (pi + pressure_[j]);
+            const double pj = pressure_[j];
+            double coef = -Vi * (mj / rhoj) * (pi + pj);
+            const double R = Ri + (pj < 0.0 ? -eps * pj : 0.0);
+            if (R > 0.0 && ki != ds && kind_[j] != ds)
+              {
+                const double fr = Kernel::value(dist, h) * inv_w_dp, f2 = fr * fr;
+                coef -= Vi * (mj / rhoj) * R * f2 * f2;
+              }
             // Monaghan artificial viscosity, only for approaching pairs.
             const double vr = (vi - p.velocity[j]).dot(r);
             if (vr < 0.0)

@@ -13,6 +13,8 @@
 //                    - sum_j m_i m_j Pi_ij grad_i W_ij,
 //    Monaghan's artificial viscosity Pi_ij = (-alpha c mu_ij + beta mu_ij^2)/rho_ij,
 //    mu_ij = h v_ij.r_ij/(r_ij^2 + 0.01 h^2) when v_ij.r_ij < 0;
+//    and Monaghan's (2000) artificial stress for pairs under tension
+//    (SphParameters::artificial_stress);
 //  - EOS: particles/sph_eos.h (linear Gruneisen or Tait), p >= -P_C;
 //  - solid boundaries: dynamic boundary particles (Crespo et al. 2007):
 //    fixed nodes (infinite mass) whose density follows the continuity
@@ -60,6 +62,15 @@ namespace floe::particles
     double smoothing_length = 0.0; ///< h (m); support 2h
     double alpha = 0.1;            ///< Monaghan viscosity, linear term
     double beta  = 0.0;            ///< Monaghan viscosity, quadratic term
+    /// Monaghan's (2000) artificial stress against the tensile instability:
+    /// a pair of which a member is in tension (p < 0) is pushed apart by
+    /// eps (|p_i^-| + |p_j^-|) (W(r)/W(dp))^4, which matters only closer
+    /// than the particle spacing dp. Without it, water torn apart at -P_C
+    /// clumps into pairs at 0.2 dp (test Sph.TornWaterHonoursTheCutOffAndDoesNotClump).
+    /// Between water and boundary particles only: the DS parts keep the
+    /// paper's model. 0: off.
+    double artificial_stress = 0.0;
+    double particle_spacing  = 0.0; ///< dp (m), the initial spacing
     double skin  = 0.0;            ///< Verlet skin of the SPH list (m)
   };
 

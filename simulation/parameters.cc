@@ -267,6 +267,12 @@ namespace floe::simulation
     prm.declare_entry("Cut-off pressure", "2000", Double(0),
                       "P_C (Pa): the pressure never falls below -P_C; paper 2 kPa "
                       "(JZ20-2), 50 kPa (JZ9-3).");
+    prm.declare_entry("Artificial stress", "0.2", Double(0, 1),
+                      "epsilon of Monaghan's (2000) artificial stress: pairs under tension "
+                      "(p < 0) closer than the particle spacing are pushed apart by "
+                      "epsilon |p| (W(r)/W(dp))^4, which keeps water torn at -P_C from "
+                      "clumping into pairs (docs/sph.md). Water and boundary particles "
+                      "only: the DS parts of the ice keep the paper's model. 0 turns it off.");
     prm.declare_entry("Viscosity alpha", "0.1", Double(0),
                       "Monaghan artificial viscosity, linear coefficient alpha (-).");
     prm.declare_entry("Viscosity beta", "0", Double(0),
@@ -502,6 +508,7 @@ namespace floe::simulation
     c.sph.eos.gamma       = prm.get_double("Tait exponent");
     c.sph.eos.cutoff      = prm.get_double("Cut-off pressure");
     c.sph.alpha           = prm.get_double("Viscosity alpha");
+    c.sph.artificial_stress = prm.get_double("Artificial stress");
     c.sph.beta            = prm.get_double("Viscosity beta");
     prm.leave_subsection();
 

@@ -173,6 +173,7 @@ namespace floe::simulation
       spacing = std::max(spacing, par_.diameter);
     particles::SphParameters sp = par_.sph;
     sp.smoothing_length = par_.sph_smoothing_factor * spacing;
+    sp.particle_spacing = par_.has("sph water") ? dx : spacing; // the water's, for the artificial stress
     sp.skin             = par_.skin_fraction * spacing;
     sph_.set_parameters(sp);
     sph_.resize(particles_.n_particles());

@@ -336,3 +336,80 @@ TEST(Sph, CutOffHonouredInExpandingWater)
   EXPECT_NEAR((s.p.linear_momentum() - momentum0).norm(), 0.0,
               1e-10 * s.p.n_particles() * s.p.mass(0) * 0.1);
 }
+
+namespace
+{
+  struct TornWater
+  {
+    double closest = 1e300; ///< closest pair over the run, in spacings
+    double lowest_pressure = 0.0;
+    bool   finite = true;
+  };
+
+  /// A free cube of 729 water particles (spacing 0.01 m, c = 20 m/s,
+  /// P_C = 50 Pa) torn apart by a uniform expansion v = 10 x /s: the
+  /// pressure falls to -P_C at once, the cube breaks into drops and single
+  /// particles flying apart, all at -P_C, for 0.6 s.
+  TornWater tear_water(double artificial_stress)
+  {
+    const double dx = 0.01;
+    test::WaterScene s;
+    particles::SphParameters par;
+    par.smoothing_length  = 1.3 * dx;
+    par.eos.sound_speed   = 20.0;
+    par.eos.cutoff        = 50.0;
+    par.artificial_stress = artificial_stress;
+    par.particle_spacing  = dx;
+    s.sph.set_parameters(par);
+    particles::WaterBlock w;
+    w.lower   = Vec3::Zero();
+    w.upper   = Vec3(0.08, 0.08, 0.08);
+    w.spacing = dx;
+    w.gravity = 0.0;
+    particles::add_water_block(s.p, s.sph, w);
+    for (std::size_t i = 0; i < s.p.n_particles(); ++i)
+      s.p.velocity[i] = 10.0 * (s.p.position[i] - Vec3(0.04, 0.04, 0.04));
+    s.use_sph = true;
+    s.dt      = 0.2 * s.sph.cfl_time_step(0.6);
+    TornWater r;
+    const std::size_t n = s.p.n_particles();
+    for (int k = 0; s.time < 0.6; ++k)
+      {
+        s.water_step();
+        for (std::size_t i = 0; i < n; ++i)
+          r.lowest_pressure = std::min(r.lowest_pressure, s.sph.pressure(i));
+        if (k % 200 == 0)
+          for (std::size_t i = 0; i < n; ++i)
+            {
+              r.finite = r.finite && s.p.position[i].allFinite() && s.p.velocity[i].allFinite();
+              for (std::size_t j = i + 1; j < n; ++j)
+                r.closest = std::min(r.closest, (s.p.position[i] - s.p.position[j]).norm() / dx);
+            }
+      }
+    return r;
+  }
+} // namespace
+
+// Issue "Hard cases stay numerically stable": an SPH free surface under
+// tension honours the cut-off and does not clump. Torn water is the hard
+// case: every particle sits at -P_C, and two particles in tension attract
+// (the pressure term with p_i + p_j < 0), down to where the cubic spline's
+// gradient vanishes: the tensile instability leaves them in pairs at about
+// 0.2 spacings. Bounds: no pressure below -P_C at any step; no two
+// particles closer than a third of the spacing (halfway from the pairs to
+// the 0.5-0.6 spacings the flying drops keep); finite. Without the
+// artificial stress the same scene must clump (below 0.25 spacings), so
+// the test can tell the two apart.
+TEST(Sph, TornWaterHonoursTheCutOffAndDoesNotClump)
+{
+  const TornWater bare = tear_water(0.0), held = tear_water(0.2);
+  test::report("torn water: closest pair without artificial stress (spacings)", bare.closest, 0.25);
+  test::report("torn water: closest pair with artificial stress 0.2 (spacings)", held.closest,
+               1.0 / 3.0);
+  EXPECT_GE(bare.lowest_pressure, -50.0);
+  EXPECT_GE(held.lowest_pressure, -50.0);
+  EXPECT_LE(held.lowest_pressure, -50.0 + 1e-9); // the tension reached the cut-off
+  EXPECT_LT(bare.closest, 0.25) << "the scene no longer shows the tensile instability";
+  EXPECT_GT(held.closest, 1.0 / 3.0) << "torn water clumped";
+  EXPECT_TRUE(bare.finite && held.finite);
+}

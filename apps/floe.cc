@@ -279,6 +279,10 @@ Plot it with: python3 tools/plot_lab.py <output directory>
       o << " (" << stepped << " since the checkpoint)";
     o << " in " << wall << " s (" << sim.report().n_particles * stepped / wall / 1e6
       << " M particle-steps/s)\n";
+    if (sim.smallest_time_step() < sim.report().time_step)
+      o << "  adaptive SPH step: down to " << sim.smallest_time_step() << " s ("
+        << sim.report().time_step / sim.smallest_time_step() << " x below the start-up "
+        << sim.report().time_step << " s)\n";
   }
 } // namespace
 

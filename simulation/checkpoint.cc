@@ -27,7 +27,7 @@ namespace floe::simulation
     using particles::Vec3;
 
     /// Bumped when the layout changes; a checkpoint of another format is refused.
-    constexpr std::int64_t format_version = 2; // 2: structure/damping_dissipated, coupling step_work
+    constexpr std::int64_t format_version = 2; // 2: structure/damping_dissipated, coupling step_work, smallest_time_step
 
     class Hdf5Writer : public particles::StateWriter
     {
@@ -316,6 +316,7 @@ namespace floe::simulation
     w.put("simulation/time", time_);
     w.put_count("simulation/step", step_);
     w.put("simulation/time_step", dt_);
+    w.put("simulation/smallest_time_step", smallest_dt_);
     w.put("simulation/last_step_max", last_step_max_);
     w.put_count("simulation/substep", substep_);
     w.put("simulation/dissipated", dissipated_);
@@ -414,7 +415,15 @@ namespace floe::simulation
   {
     time_           = r.get_double("simulation/time");
     step_           = r.get_count("simulation/step");
-    if (r.get_double("simulation/time_step") != dt_)
+    if (par_.adaptive_sph_step)
+      {
+        // The adaptive SPH step was where the run had taken it.
+        dt_          = r.get_double("simulation/time_step");
+        smallest_dt_ = r.get_double("simulation/smallest_time_step");
+        if (structure_)
+          structure_->set_time_step(par_.coupling_substeps * dt_);
+      }
+    else if (r.get_double("simulation/time_step") != dt_)
       throw StateError("'simulation/time_step' differs from this run's time step");
     last_step_max_  = r.get_double("simulation/last_step_max");
     substep_        = unsigned(r.get_count("simulation/substep"));

@@ -320,6 +320,12 @@ namespace floe::simulation
                       "(docs/theory.md: 0.5 and 0.8 give the same lab results to 0.003%).");
     prm.declare_entry("Skin", "0.1", Double(0, 2),
                       "Verlet skin of the neighbour list as a fraction of D.");
+    prm.declare_entry("Adaptive SPH step", "false", Bool(),
+                      "With SPH: check the CFL step 0.25 h/(c + v_max) against the current "
+                      "SPH speeds every step and halve the time step (down from the "
+                      "start-up one, which assumes a speed) while it is above it; it "
+                      "doubles back once it fits twice over with 20% to spare. Changes "
+                      "only between structure steps; the structure's step follows.");
     prm.leave_subsection();
 
     prm.enter_subsection("Output");
@@ -534,6 +540,7 @@ namespace floe::simulation
     c.end_time      = prm.get_double("End time");
     c.time_step     = prm.get_double("Time step");
     c.safety_factor = prm.get_double("Safety factor");
+    c.adaptive_sph_step = prm.get_bool("Adaptive SPH step");
     c.skin_fraction = prm.get_double("Skin");
     prm.leave_subsection();
 

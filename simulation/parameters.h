@@ -84,6 +84,7 @@ namespace floe::simulation
     double time_step = 0.0;
     double end_time  = 1.0; ///< Test = none: simulated time (s)
     double safety_factor = 0.8;
+    bool   adaptive_sph_step = false; ///< halve dt while the SPH CFL step is below it
     double skin_fraction = 0.1;
 
     // Output

@@ -301,11 +301,32 @@ namespace floe::simulation
           }
       }
     report_.time_step      = dt_;
+    dt_start_ = smallest_dt_ = dt_;
     if (structure_)
       structure_->set_time_step(par_.coupling_substeps * dt_); // factorises K_eff once
     report_.end_time_bound = par_.is_lab() ? par_.max_displacement / par_.loading_speed
                                            : par_.end_time;
     report_.steps_bound    = std::size_t(std::ceil(report_.end_time_bound / dt_));
+  }
+
+  // The start-up CFL step assumes a speed (free fall from the water depth,
+  // the loading speed); a splash or a jet can outrun it. Powers of two keep
+  // the structure's refactorisations (one per new step) few, and the 20%
+  // margin on the way back up keeps the step from flapping.
+  void Simulation::adapt_sph_time_step()
+  {
+    const double cfl = sph_.cfl_time_step(sph_.max_speed(particles_));
+    double dt = dt_;
+    while (dt > cfl && dt > 1e-6 * dt_start_)
+      dt *= 0.5;
+    while (dt < dt_start_ && 2.0 * dt <= 0.8 * cfl)
+      dt *= 2.0;
+    if (dt == dt_)
+      return;
+    dt_ = dt;
+    smallest_dt_ = std::min(smallest_dt_, dt_);
+    if (structure_)
+      structure_->set_time_step(par_.coupling_substeps * dt_);
   }
 
   void Simulation::print_report(std::ostream &o) const
@@ -327,7 +348,9 @@ namespace floe::simulation
     if (sph_on_)
       o << "\n  SPH: " << report_.n_sph_ds << " DS parts, " << report_.n_water
         << " water, " << report_.n_boundary << " boundary particles; h = "
-        << report_.smoothing_length << " m; CFL step " << report_.sph_time_step << " s";
+        << report_.smoothing_length << " m; CFL step " << report_.sph_time_step << " s"
+        << (par_.adaptive_sph_step ? "; adaptive: the step halves while 0.25 h/(c + v_max) "
+                                     "is below it" : "");
     if (band_.n_particles() > 0)
       o << "\n  driver: velocity band of " << band_.n_particles() << " particles within "
         << par_.band_depth << " m of the far edge, " << band_.n_strips()
@@ -370,6 +393,8 @@ namespace floe::simulation
     // Timer section names stay within std::string's small-buffer size (15
     // characters) so that entering a section allocates nothing.
     auto &timers = out_->timers;
+    if (par_.adaptive_sph_step && sph_on_ && substep_ == 0)
+      adapt_sph_time_step();
     if (dem_pairs_ && neighbors_.needs_rebuild(particles_, last_step_max_))
       {
         dealii::TimerOutput::Scope s(timers, "neighbours");
@@ -515,7 +540,7 @@ namespace floe::simulation
     lateral_.push_back(lat);
     peak_load_ = std::max(peak_load_, load);
     const EnergyBudget e = energy();
-    std::vector<double> row = {time_, double(step_), disp, load, lat,
+    std::vector<double> row = {time_, double(step_), dt_, disp, load, lat,
                                e.kinetic, e.bond, e.contact, e.wall_contact, e.gravity,
                                e.dissipated, e.released_by_breaks, e.wall_work,
                                double(bonds_.n_broken(particles::BreakMode::tension)),
@@ -679,14 +704,14 @@ namespace floe::simulation
     out_ = std::make_unique<Output>(par_.output_directory, info_);
     if (!restart_)
       next_checkpoint_ = par_.checkpoint_interval;
-    std::vector<std::string> columns = {"time", "step", "displacement", "load",
+    std::vector<std::string> columns = {"time", "step", "time_step", "displacement", "load",
                                         "lateral_strain", "kinetic_energy", "bond_energy",
                                         "contact_energy", "wall_contact_energy",
                                         "gravity_energy", "dissipated_energy",
                                         "released_bond_energy", "wall_work",
                                         "broken_tension", "broken_shear", "touching_pairs",
                                         "energy_imbalance"};
-    std::vector<std::string> units = {"s", "-", "m", "N", "-", "J", "J", "J", "J", "J",
+    std::vector<std::string> units = {"s", "-", "s", "m", "N", "-", "J", "J", "J", "J", "J",
                                       "J", "J", "J", "-", "-", "-", "J"};
     for (std::size_t k = 0; k < walls_.size(); ++k)
       {

@@ -70,6 +70,8 @@ floe_calibration_test(floe_calibration_slow_tests slow 2 7200 integration/calibr
 floe_particle_test(floe_stability_lattice_tests stability stability/lattice_energy_drift_test.cc)
 floe_simulation_test(floe_stability_lab_tests stability 1 600 stability/fracture_energy_test.cc)
 floe_simulation_test(floe_determinism_tests stability 2 600 stability/determinism_test.cc)
+floe_simulation_test(floe_adaptive_step_tests stability 2 600 stability/adaptive_step_test.cc)
+target_link_libraries(floe_adaptive_step_tests floe_analysis)
 
 # Checkpoint and restart: the floe binary killed with SIGKILL and restarted
 # (in child processes, so the test itself needs no MPI), refusals, the

@@ -367,3 +367,42 @@ TEST(PairContacts, CoincidentSpheresSeparate)
   const double v_rel = (s.p.velocity[1] - s.p.velocity[0]).norm();
   EXPECT_LE(0.5 * m_eff * v_rel * v_rel, 0.5 * k * 4.0 * r * r * (1.0 + 1e-6));
 }
+
+// Spheres overlapping at start (issue "Hard cases stay numerically stable":
+// overlapping particles at start are handled, never a crash): 125 spheres
+// on a cubic lattice at 0.7 of their diameter, each overlapping its six
+// neighbours by 30% of D, no bonds, no gravity. The springs push them
+// apart; once no pair touches, what they had stored has become motion and
+// dashpot work: the kinetic energy plus the dissipated energy equals the
+// springs' initial energy within 2% (the explicit step's error at
+// 0.05 sqrt(m/k)), momentum stays zero, everything is finite.
+TEST(PairContacts, OverlappingSpheresAtStartSeparateWithTheirSpringEnergy)
+{
+  const double r = 0.01, m = test::sphere_mass(rho, r), a = 1.4 * r;
+  Scene s;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j)
+      for (int k = 0; k < 5; ++k)
+        s.p.add(Vec3(i, j, k) * a, r, m);
+  s.particle_law = particles::DesContactLaw(law_parameters(0.3, 1.0, 0.3));
+  s.use_contacts = true;
+  const double kn = s.particle_law.normal_stiffness(particles::effective_radius(r, r));
+  s.dt           = 0.05 * std::sqrt(0.5 * m / kn);
+  s.finalize(1e-3);
+  const double delta = 2 * r - a, stored = 3 * 4 * 5 * 5 * 0.5 * kn * delta * delta; // 300 pairs
+  int step = 0;
+  for (; step < 200000 && (step < 2 || s.contacts.n_touching() > 0); ++step)
+    s.step();
+  ASSERT_EQ(s.contacts.n_touching(), 0u) << "still overlapping after " << step << " steps";
+  for (std::size_t i = 0; i < s.p.n_particles(); ++i)
+    {
+      ASSERT_TRUE(s.p.position[i].allFinite());
+      ASSERT_TRUE(s.p.velocity[i].allFinite());
+    }
+  const double kinetic = s.p.kinetic_energy();
+  test::report("overlapping start: kinetic + dissipated vs stored (J)", kinetic + s.dissipated,
+               stored);
+  EXPECT_NEAR((kinetic + s.dissipated) / stored, 1.0, 0.02);
+  EXPECT_GT(kinetic, 0.05 * stored) << "they did not fly apart";
+  EXPECT_LT(s.p.linear_momentum().norm(), 1e-12 * m * std::sqrt(stored / m));
+}

@@ -108,6 +108,35 @@ namespace
     EXPECT_EQ(listed(nl, p.n_particles()), brute_force(p, 0.05 * r0));
   }
 
+  // Particles exactly on cell faces, edges and corners (issue "Hard cases
+  // stay numerically stable": particles on cell boundaries at start): a
+  // cubic lattice at half the cell size 2 r + skin, starting at the box's
+  // low corner (the grid's origin), so that every other plane of particles
+  // sits on a cell face and the farthest ones on the last face of the box;
+  // at a quarter of it too, and with the lattice shifted by -0 (negative
+  // zero) and by one cell. The list must still equal the O(n^2) one.
+  TEST(NeighborList, EqualsBruteForceWithParticlesOnCellBoundaries)
+  {
+    const double r = 0.01, skin = 0.002, cell = 2 * r + skin;
+    for (const double spacing : {0.5 * cell, 0.25 * cell, cell})
+      for (const Vec3 &origin : {Vec3(0, 0, 0), Vec3(-0.0, -0.0, -0.0), Vec3(cell, -cell, 3 * cell)})
+        {
+          ParticleStorage p;
+          const int n = spacing < 0.3 * cell ? 9 : 7;
+          for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+              for (int k = 0; k < n; ++k)
+                p.add(origin + spacing * Vec3(i, j, k), r, 1.0);
+          NeighborList nl(skin);
+          nl.build(p);
+          const Pairs expected = brute_force(p, skin);
+          EXPECT_EQ(listed(nl, p.n_particles()), expected)
+            << "spacing " << spacing / cell << " cells, origin " << origin.transpose();
+          if (spacing < cell)
+            EXPECT_GT(expected.size(), p.n_particles()) << "too sparse to test anything";
+        }
+  }
+
   // The Verlet-skin guarantee: while no particle has moved more than
   // skin/2 since the build, every pair that touches now is in the list;
   // once one has, needs_rebuild() says so.

@@ -21,9 +21,9 @@ namespace floe::particles
     force_j_.assign(np, Vec3::Zero());
     torque_i_.assign(np, Vec3::Zero());
     torque_j_.assign(np, Vec3::Zero());
-    viscous_j_.assign(np, Vec3::Zero());
-    viscous_torque_i_.assign(np, Vec3::Zero());
-    viscous_torque_j_.assign(np, Vec3::Zero());
+    viscous_j_.assign(np, Eigen::Vector3f::Zero());
+    viscous_torque_i_.assign(np, Eigen::Vector3f::Zero());
+    viscous_torque_j_.assign(np, Eigen::Vector3f::Zero());
 
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)

@@ -57,8 +57,11 @@ namespace floe::particles
     std::vector<std::int32_t>  bond_of_pair_;
     std::vector<Vec3>          xi_;
     std::vector<Vec3>          force_j_, torque_i_, torque_j_;
-    /// The dashpot share of force_j_ and of the two torques (ContactResult).
-    std::vector<Vec3>          viscous_j_, viscous_torque_i_, viscous_torque_j_;
+    /// The dashpot share of force_j_ and of the two torques (ContactResult),
+    /// in single precision: they only book the dashpots' work (a 1e-7
+    /// relative error on a loss), and the step's memory traffic is what a
+    /// contact-bound step pays for them (docs/performance.md).
+    std::vector<Eigen::Vector3f> viscous_j_, viscous_torque_i_, viscous_torque_j_;
     /// 1 while the pair touches (its force entries are valid), else 0.
     std::vector<std::uint8_t>  active_;
     // Transposed incidence: pairs in which a particle is the second member.
@@ -123,9 +126,9 @@ namespace floe::particles
             // Force on i is -F_j at +li n; on j is F_j at -lj n.
             torque_i_[k] = -li * nrm.cross(r.force_on_j);
             torque_j_[k] = -lj * nrm.cross(r.force_on_j);
-            viscous_j_[k]        = r.viscous_on_j;
-            viscous_torque_i_[k] = -li * nrm.cross(r.viscous_on_j);
-            viscous_torque_j_[k] = -lj * nrm.cross(r.viscous_on_j);
+            viscous_j_[k]        = r.viscous_on_j.cast<float>();
+            viscous_torque_i_[k] = (-li * nrm.cross(r.viscous_on_j)).cast<float>();
+            viscous_torque_j_[k] = (-lj * nrm.cross(r.viscous_on_j)).cast<float>();
             e_el += r.elastic_energy;
             e_diss += r.dissipated;
           }
@@ -135,7 +138,8 @@ namespace floe::particles
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
-        Vec3 f = Vec3::Zero(), t = Vec3::Zero(), fv = Vec3::Zero(), tv = Vec3::Zero();
+        Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+        Eigen::Vector3f fv = Eigen::Vector3f::Zero(), tv = Eigen::Vector3f::Zero();
         for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
           if (active_[k])
             {
@@ -157,8 +161,8 @@ namespace floe::particles
           }
         p.force[i] += f;
         p.torque[i] += t;
-        p.viscous_force[i] += fv;
-        p.viscous_torque[i] += tv;
+        p.viscous_force[i] += fv.cast<double>();
+        p.viscous_torque[i] += tv.cast<double>();
       }
     if (energy)
       {

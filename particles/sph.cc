@@ -220,9 +220,9 @@ namespace floe::particles
             // Pressure (symmetric, momentum-conserving volume form).
             const double pj = pressure_[j];
             double coef = -Vi * (mj / rhoj) * (pi + pj);
-            const double R = Ri + (pj < 0.0 ? -eps * pj : 0.0);
-            if (R > 0.0 && ki != ds && kind_[j] != ds)
+            if (eps > 0.0 && (Ri > 0.0 || pj < 0.0) && ki != ds && kind_[j] != ds)
               {
+                const double R  = Ri + (pj < 0.0 ? -eps * pj : 0.0);
                 const double fr = Kernel::value(dist, h) * inv_w_dp, f2 = fr * fr;
                 coef -= Vi * (mj / rhoj) * R * f2 * f2;
               }

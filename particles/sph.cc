@@ -187,6 +187,7 @@ namespace floe::particles
     const double      c     = par_.eos.sound_speed;
     const double      alpha = par_.alpha, beta = par_.beta;
     constexpr std::uint8_t boundary = std::uint8_t(SphKind::boundary);
+    constexpr std::uint8_t ds       = std::uint8_t(SphKind::ds);
     // Artificial stress: R = eps |p| for p < 0, scaled by (W(r)/W(dp))^4.
     const double eps      = par_.artificial_stress;
     const double inv_w_dp = eps > 0.0 ? 1.0 / Kernel::value(par_.particle_spacing, h) : 0.0;
@@ -202,7 +203,6 @@ namespace floe::particles
         // Water only: the DS parts keep the paper's model (their lattice
         // neighbours sit at dp, where the term would take 20% of the tension
         // they carry, Fig 8).
-        constexpr std::uint8_t ds = std::uint8_t(SphKind::ds);
         const double Ri = pi < 0.0 && ki != ds ? -eps * pi : 0.0;
         Vec3 f = Vec3::Zero();
         for (std::uint32_t k = full_start_[i]; k < full_start_[i + 1]; ++k)

@@ -301,7 +301,7 @@ namespace floe::simulation
           }
       }
     report_.time_step      = dt_;
-    dt_start_ = smallest_dt_ = dt_;
+    smallest_dt_ = dt_;
     if (structure_)
       structure_->set_time_step(par_.coupling_substeps * dt_); // factorises K_eff once
     report_.end_time_bound = par_.is_lab() ? par_.max_displacement / par_.loading_speed
@@ -316,10 +316,11 @@ namespace floe::simulation
   void Simulation::adapt_sph_time_step()
   {
     const double cfl = sph_.cfl_time_step(sph_.max_speed(particles_));
+    const double start = report_.time_step; // the adaptive step is start / 2^m
     double dt = dt_;
-    while (dt > cfl && dt > 1e-6 * dt_start_)
+    while (dt > cfl && dt > 1e-6 * start)
       dt *= 0.5;
-    while (dt < dt_start_ && 2.0 * dt <= 0.8 * cfl)
+    while (dt < start && 2.0 * dt <= 0.8 * cfl)
       dt *= 2.0;
     if (dt == dt_)
       return;

@@ -112,9 +112,8 @@ namespace floe::simulation
     /// particles follow.
     std::size_t n_ice() const { return n_ice_; }
     double time() const { return time_; }
-    /// The current particle step and the smallest one taken (they differ
-    /// from report().time_step only with Time/Adaptive SPH step).
-    double time_step() const { return dt_; }
+    /// The smallest particle step taken (below report().time_step only
+    /// with Time/Adaptive SPH step).
     double smallest_time_step() const { return smallest_dt_; }
     std::size_t step_number() const { return step_; }
     EnergyBudget energy() const;
@@ -169,7 +168,6 @@ namespace floe::simulation
     double                      water_depth_ = 0.0; ///< SPH water: initial depth (m)
 
     double      dt_ = 0.0, time_ = 0.0, last_step_max_ = 0.0;
-    double      dt_start_ = 0.0; ///< the start-up step; the adaptive SPH step is dt_start_ / 2^m
     double      smallest_dt_ = 0.0; ///< the smallest step taken (the adaptive SPH step)
     std::size_t step_ = 0;
     double      dissipated_ = 0.0, contact_energy_ = 0.0, wall_energy_ = 0.0;

@@ -496,26 +496,11 @@ namespace floe::structure
     update_surfaces();
   }
 
-  void Structure::advance()
-  {
-    TimerOutput::Scope t(timer_, "advance");
-    switch (prm_.model)
-      {
-        case Model::rigid:
-          break;
-        case Model::elastic:
-          advance_elastic();
-          break;
-        case Model::modal:
-          advance_modal();
-          break;
-      }
-    time_ += dt_;
-    if (prm_.model != Model::rigid)
-      update_surfaces();
-  }
+  void Structure::advance() { step(false); }
 
-  void Structure::advance_with_mean_load()
+  void Structure::advance_with_mean_load() { step(true); }
+
+  void Structure::step(bool mean_load)
   {
     TimerOutput::Scope t(timer_, "advance");
     switch (prm_.model)
@@ -523,10 +508,18 @@ namespace floe::structure
         case Model::rigid:
           break;
         case Model::elastic:
-          advance_elastic_mean_load();
+          if (mean_load)
+            advance_elastic_mean_load();
+          else
+            advance_elastic();
           break;
         case Model::modal:
-          advance_modal_mean_load();
+          project_load_on_modes();
+          if (mean_load)
+            damping_dissipated_ += modal_.advance_with_mean_load(modal_force_);
+          else
+            modal_.advance(modal_force_);
+          rebuild_from_modes();
           break;
       }
     time_ += dt_;
@@ -558,16 +551,6 @@ namespace floe::structure
     v_.sadd(-1.0, 2.0 / dt_, tmp_);
     a_.equ(1.0 / dt_, v_);
     a_.add(-1.0 / dt_, w1_);
-  }
-
-  void Structure::advance_modal_mean_load()
-  {
-    const Eigen::Index N = modal_.n_modes();
-    Eigen::VectorXd   &p = modal_force_;
-    for (Eigen::Index i = 0; i < N; ++i)
-      p[i] = modes_.shapes[i] * load_;
-    damping_dissipated_ += modal_.advance_with_mean_load(p);
-    rebuild_from_modes();
   }
 
   // Newmark: rhs = f + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a);
@@ -603,14 +586,11 @@ namespace floe::structure
     u_.swap(tmp_);
   }
 
-  void Structure::advance_modal()
+  // The modal force Phi^T f of the current load.
+  void Structure::project_load_on_modes()
   {
-    const Eigen::Index N = modal_.n_modes();
-    Eigen::VectorXd   &p = modal_force_;
-    for (Eigen::Index i = 0; i < N; ++i)
-      p[i] = modes_.shapes[i] * load_;
-    modal_.advance(p);
-    rebuild_from_modes();
+    for (Eigen::Index i = 0; i < modal_.n_modes(); ++i)
+      modal_force_[i] = modes_.shapes[i] * load_;
   }
 
   // u = Phi q, v = Phi q', a = Phi q''.

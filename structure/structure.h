@@ -180,10 +180,10 @@ namespace floe::structure
     void assemble_matrices();
     void setup_damping();
     void factorise();
+    void step(bool mean_load); ///< advance() / advance_with_mean_load()
     void advance_elastic();
-    void advance_modal();
     void advance_elastic_mean_load();
-    void advance_modal_mean_load();
+    void project_load_on_modes();
     void setup_modal();
     void rebuild_from_modes();
     void update_surfaces();

@@ -301,26 +301,41 @@ TEST(SphEos, CutOffHonoured)
     }
 }
 
+namespace
+{
+  /// A free cube of 729 water particles (spacing 0.01 m, h = 1.3 dx,
+  /// c = 20 m/s, P_C = 50 Pa, no gravity) given a uniform expansion
+  /// v = rate (x - centre), stepped at 0.2 x the CFL step of speed v_max.
+  void expanding_water_cube(test::WaterScene &s, double rate, double v_max,
+                            double artificial_stress = 0.0)
+  {
+    const double dx = 0.01;
+    particles::SphParameters par;
+    par.smoothing_length  = 1.3 * dx;
+    par.eos.sound_speed   = 20.0;
+    par.eos.cutoff        = 50.0;
+    par.artificial_stress = artificial_stress;
+    par.particle_spacing  = dx;
+    s.sph.set_parameters(par);
+    particles::WaterBlock w;
+    w.lower   = Vec3::Zero();
+    w.upper   = Vec3(0.08, 0.08, 0.08);
+    w.spacing = dx;
+    w.gravity = 0.0;
+    particles::add_water_block(s.p, s.sph, w);
+    for (std::size_t i = 0; i < s.p.n_particles(); ++i)
+      s.p.velocity[i] = rate * (s.p.position[i] - Vec3(0.04, 0.04, 0.04));
+    s.use_sph = true;
+    s.dt      = 0.2 * s.sph.cfl_time_step(v_max);
+  }
+} // namespace
+
 TEST(Sph, CutOffHonouredInExpandingWater)
 {
-  // A free cube of water given a uniform expansion v = 2 x /s: every
-  // density falls, and no pressure may drop below -P_C.
+  // The cube expanding at 2 /s: every density falls, and no pressure may
+  // drop below -P_C.
   test::WaterScene s;
-  particles::SphParameters par;
-  par.smoothing_length = 1.3 * 0.01;
-  par.eos.sound_speed  = 20.0;
-  par.eos.cutoff       = 50.0;
-  s.sph.set_parameters(par);
-  particles::WaterBlock w;
-  w.lower = Vec3::Zero();
-  w.upper = Vec3(0.08, 0.08, 0.08);
-  w.spacing = 0.01;
-  w.gravity = 0.0;
-  particles::add_water_block(s.p, s.sph, w);
-  for (std::size_t i = 0; i < s.p.n_particles(); ++i)
-    s.p.velocity[i] = 2.0 * (s.p.position[i] - Vec3(0.04, 0.04, 0.04));
-  s.use_sph = true;
-  s.dt = 0.2 * s.sph.cfl_time_step(0.2);
+  expanding_water_cube(s, 2.0, 0.2);
   double p_min = 0.0;
   Vec3 momentum0 = s.p.linear_momentum();
   for (int k = 0; k < 200; ++k)
@@ -346,31 +361,14 @@ namespace
     bool   finite = true;
   };
 
-  /// A free cube of 729 water particles (spacing 0.01 m, c = 20 m/s,
-  /// P_C = 50 Pa) torn apart by a uniform expansion v = 10 x /s: the
+  /// The cube (expanding_water_cube) torn apart at v = 10 x /s: the
   /// pressure falls to -P_C at once, the cube breaks into drops and single
   /// particles flying apart, all at -P_C, for 0.6 s.
   TornWater tear_water(double artificial_stress)
   {
     const double dx = 0.01;
     test::WaterScene s;
-    particles::SphParameters par;
-    par.smoothing_length  = 1.3 * dx;
-    par.eos.sound_speed   = 20.0;
-    par.eos.cutoff        = 50.0;
-    par.artificial_stress = artificial_stress;
-    par.particle_spacing  = dx;
-    s.sph.set_parameters(par);
-    particles::WaterBlock w;
-    w.lower   = Vec3::Zero();
-    w.upper   = Vec3(0.08, 0.08, 0.08);
-    w.spacing = dx;
-    w.gravity = 0.0;
-    particles::add_water_block(s.p, s.sph, w);
-    for (std::size_t i = 0; i < s.p.n_particles(); ++i)
-      s.p.velocity[i] = 10.0 * (s.p.position[i] - Vec3(0.04, 0.04, 0.04));
-    s.use_sph = true;
-    s.dt      = 0.2 * s.sph.cfl_time_step(0.6);
+    expanding_water_cube(s, 10.0, 0.6, artificial_stress);
     TornWater r;
     const std::size_t n = s.p.n_particles();
     for (int k = 0; s.time < 0.6; ++k)

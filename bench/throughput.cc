@@ -63,6 +63,7 @@ namespace
     double           compression = 0.01;
     double           velocity    = 0.01;
     double           skin        = 0.1; // fraction of D
+    double           bond_damping = 0.0; // zeta of the bond dashpots (both)
     int              nx = 31, ny = 36, nz = 27; // lattice sites per axis
     unsigned         seed = 12345;
     std::string      lammps_dir;
@@ -85,9 +86,10 @@ namespace
     return c;
   }
 
-  BondParameters bond_parameters()
+  BondParameters bond_parameters(double zeta)
   {
     BondParameters b;
+    b.normal_damping_ratio = b.tangential_damping_ratio = zeta;
     b.bond_modulus       = 755e6;
     b.stiffness_ratio    = 0.3;
     b.normal_strength    = 0.94e6;
@@ -102,7 +104,7 @@ namespace
               << "usage: floe_bench_throughput [--steps N] [--dt S] [--threads 1,2]\n"
               << "         [--case granular|bonded|all] [--json] [--compression C]\n"
               << "         [--velocity V] [--skin FRACTION_OF_D] [--lattice NX,NY,NZ]\n"
-              << "         [--seed S] [--write-lammps DIR]\n";
+              << "         [--seed S] [--write-lammps DIR] [--bond-damping ZETA]\n";
     std::exit(2);
   }
 
@@ -147,6 +149,8 @@ namespace
               o.compression = std::stod(next());
             else if (a == "--velocity")
               o.velocity = std::stod(next());
+            else if (a == "--bond-damping")
+              o.bond_damping = std::stod(next());
             else if (a == "--skin")
               o.skin = std::stod(next());
             else if (a == "--lattice")
@@ -242,7 +246,7 @@ namespace
     make_lattice(p, o, bonded ? diameter : (1.0 - o.compression) * diameter);
     BondList bonds;
     if (bonded)
-      bond_touching_pairs(p, bonds, bond_parameters(), 0);
+      bond_touching_pairs(p, bonds, bond_parameters(o.bond_damping), 0);
     bonds.finalize(p.n_particles());
 
     const DesContactLaw law(contact_parameters());
@@ -368,7 +372,7 @@ namespace
       ParticleStorage p;
       make_lattice(p, o, diameter);
       BondList bonds;
-      bond_touching_pairs(p, bonds, bond_parameters(), 0);
+      bond_touching_pairs(p, bonds, bond_parameters(o.bond_damping), 0);
       bond_kn = bonds.n_bonds() ? bonds.kn(0) : 0.0;
       std::ofstream f(dir + "/bonded.data");
       f << "floe bench: bonded HCP lattice, spacing D = " << diameter << " m\n\n"

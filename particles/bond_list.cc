@@ -59,6 +59,39 @@ namespace floe::particles
     force_i_.push_back(Vec3::Zero());
     torque_i_.push_back(Vec3::Zero());
     torque_j_.push_back(Vec3::Zero());
+    // Dashpots: c = 2 zeta sqrt(m_eff k) of each spring, on the pair's
+    // effective mass and moment of inertia (the node masses m_DEM + m_SPH).
+    const double zn = par.normal_damping_ratio, zs = par.tangential_damping_ratio;
+    if (zn > 0.0 || zs > 0.0)
+      {
+        if (!damped_)
+          {
+            // Bonds added before the first damped one have no dashpot.
+            const std::size_t before = i_.size() - 1;
+            cn_.assign(before, 0.0);
+            cs_.assign(before, 0.0);
+            ct_.assign(before, 0.0);
+            cb_.assign(before, 0.0);
+            viscous_i_.assign(before, Eigen::Vector3f::Zero());
+            viscous_torque_i_.assign(before, Eigen::Vector3f::Zero());
+            viscous_torque_j_.assign(before, Eigen::Vector3f::Zero());
+          }
+        damped_ = true;
+      }
+    if (damped_)
+      {
+        const double mi = p.mass(i), mj = p.mass(j);
+        const double m_eff = mi * mj / (mi + mj);
+        const double Ii = p.inertia(i), Ij = p.inertia(j);
+        const double I_eff = Ii > 0.0 && Ij > 0.0 ? Ii * Ij / (Ii + Ij) : 0.0;
+        cn_.push_back(2.0 * zn * std::sqrt(m_eff * kn));
+        cs_.push_back(2.0 * zs * std::sqrt(m_eff * ks));
+        ct_.push_back(2.0 * zs * std::sqrt(I_eff * kt_.back()));
+        cb_.push_back(2.0 * zn * std::sqrt(I_eff * kb_.back()));
+        viscous_i_.push_back(Eigen::Vector3f::Zero());
+        viscous_torque_i_.push_back(Eigen::Vector3f::Zero());
+        viscous_torque_j_.push_back(Eigen::Vector3f::Zero());
+      }
     return std::uint32_t(i_.size() - 1);
   }
 
@@ -130,13 +163,14 @@ namespace floe::particles
   }
 
   void BondList::compute(ParticleStorage &p, double dt, double t,
-                         double *energy)
+                         double *energy, double *damping_dissipated)
   {
     const std::size_t nb = n_bonds();
-    double            e  = 0.0;
+    double            e  = 0.0, e_damp = 0.0;
     const std::size_t events_before = events_.size();
+    const bool        damped = damped_;
 
-#pragma omp parallel for schedule(static) reduction(+ : e)
+#pragma omp parallel for schedule(static) reduction(+ : e, e_damp)
     for (std::size_t b = 0; b < nb; ++b)
       {
         if (!intact_[b])
@@ -173,6 +207,12 @@ namespace floe::particles
             force_i_[b].setZero();
             torque_i_[b].setZero();
             torque_j_[b].setZero();
+            if (damped)
+              {
+                viscous_i_[b].setZero();
+                viscous_torque_i_[b].setZero();
+                viscous_torque_j_[b].setZero();
+              }
             BreakEvent ev{t, std::uint32_t(b), i, j,
                           p.position[i] + li * n, mode, sig, ta};
 #pragma omp critical(floe_bond_events)
@@ -183,6 +223,27 @@ namespace floe::particles
         const Vec3 tw = mt_[b] * n;
         torque_i_[b] = li * n.cross(fs_[b]) + tw + mb_[b];
         torque_j_[b] = lj * n.cross(fs_[b]) - tw - mb_[b];
+        if (damped)
+          {
+            // Dashpots on the step's relative motion: force on i along
+            // v_rel (it resists the pair's separation and sliding), moments
+            // on i along omega_j - omega_i.
+            const double vn    = v_rel.dot(n);
+            const Vec3   fv_s  = cs_[b] * (v_rel - vn * n);
+            const Vec3   fv    = cn_[b] * vn * n + fv_s;
+            const Vec3   w_rel = dth * (1.0 / dt);
+            const double wn    = dth_n / dt;
+            const Vec3   mv    = ct_[b] * wn * n + cb_[b] * (w_rel - wn * n);
+            const Vec3 tvi = li * n.cross(fv_s) + mv, tvj = lj * n.cross(fv_s) - mv;
+            viscous_i_[b]        = fv.cast<float>();
+            viscous_torque_i_[b] = tvi.cast<float>();
+            viscous_torque_j_[b] = tvj.cast<float>();
+            force_i_[b] += fv;
+            torque_i_[b] += tvi;
+            torque_j_[b] += tvj;
+            // Old-velocity half of the work they take (>= 0).
+            e_damp += 0.5 * dt * (fv.dot(v_rel) + mv.dot(w_rel));
+          }
         if (energy)
           e += strain_energy(b);
       }
@@ -208,12 +269,14 @@ namespace floe::particles
           }
       }
 
-    // Gather: each particle sums its own bonds in a fixed order.
+    // Gather: each particle sums its own bonds in a fixed order (the
+    // dashpot shares, for the integrator's ledger, in the same pass).
     const std::size_t np = p.n_particles();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < np; ++i)
       {
         Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
+        Eigen::Vector3f fv = Eigen::Vector3f::Zero(), tv = Eigen::Vector3f::Zero();
         for (std::uint32_t k = incident_start_[i]; k < incident_start_[i + 1]; ++k)
           {
             const std::uint32_t b = incident_[k];
@@ -221,18 +284,35 @@ namespace floe::particles
               {
                 f += force_i_[b];
                 tq += torque_i_[b];
+                if (damped)
+                  {
+                    fv += viscous_i_[b];
+                    tv += viscous_torque_i_[b];
+                  }
               }
             else
               {
                 f -= force_i_[b];
                 tq += torque_j_[b];
+                if (damped)
+                  {
+                    fv -= viscous_i_[b];
+                    tv += viscous_torque_j_[b];
+                  }
               }
           }
         p.force[i] += f;
         p.torque[i] += tq;
+        if (damped)
+          {
+            p.viscous_force[i] += fv.cast<double>();
+            p.viscous_torque[i] += tv.cast<double>();
+          }
       }
     if (energy)
       *energy = e;
+    if (damping_dissipated)
+      *damping_dissipated = e_damp;
   }
 
   void BondList::intact_count(std::vector<int> &count) const
@@ -318,6 +398,12 @@ namespace floe::particles
           force_i_[b].setZero();
           torque_i_[b].setZero();
           torque_j_[b].setZero();
+          if (damped_)
+            {
+              viscous_i_[b].setZero();
+              viscous_torque_i_[b].setZero();
+              viscous_torque_j_[b].setZero();
+            }
         }
     std::vector<double> time, sigma, tau;
     std::vector<Vec3>   position;

@@ -33,6 +33,15 @@ namespace floe::particles
     /// stresses (Potyondy's moment-contribution factor, 0..1; 1 = eqs of
     /// DESIGN.md). The moments still act on the particles in full.
     double moment_contribution = 1.0;
+    /// Dashpots in parallel with the bond's springs, as fractions of the
+    /// critical damping of each spring on the pair's effective mass (or
+    /// moment of inertia): c = 2 zeta sqrt(m_eff k). Normal: the normal
+    /// spring and the bending spring; tangential: the shear and twisting
+    /// springs. They act while the bond is intact and never break it (the
+    /// failure stresses are the springs'), as the dashpots of LAMMPS's BPM
+    /// bonds (gamma_n, gamma_s, gamma_r, gamma_t) do. 0: an undamped bond.
+    double normal_damping_ratio     = 0.0;
+    double tangential_damping_ratio = 0.0;
   };
 
   enum class BreakMode : std::uint8_t
@@ -64,8 +73,17 @@ namespace floe::particles
     /// Update every intact bond from the motion of the step, test failure
     /// and store the bond forces; then add them to the particles. Failures
     /// are appended to the event log with time t. If energy is non-null the
-    /// bond strain energy after the update is stored there.
-    void compute(ParticleStorage &p, double dt, double t, double *energy);
+    /// bond strain energy after the update is stored there. With dashpots
+    /// (BondParameters::normal_damping_ratio, tangential_damping_ratio)
+    /// their force and torque also go to ParticleStorage::viscous_force /
+    /// viscous_torque, and the old-velocity half of their work over the step,
+    /// dt/2 (F_v.v_rel + M_v.omega_rel), is added to *damping_dissipated if
+    /// non-null (the integrator books the new-velocity half, as for the
+    /// contact dashpots: ContactResult::viscous_on_j).
+    void compute(ParticleStorage &p, double dt, double t, double *energy,
+                 double *damping_dissipated = nullptr);
+    /// True when some bond has a dashpot.
+    bool damped() const { return damped_; }
 
     std::size_t n_bonds() const { return i_.size(); }
     std::size_t n_intact() const { return n_bonds() - n_broken_; }
@@ -88,6 +106,12 @@ namespace floe::particles
     double ks(std::size_t b) const { return ks_[b]; }
     double k_twist(std::size_t b) const { return kt_[b]; }
     double k_bend(std::size_t b) const { return kb_[b]; }
+    /// Dashpot constants of bond b: normal, shear (N s/m), twist, bending
+    /// (N m s/rad); zero for an undamped bond.
+    double c_normal(std::size_t b) const { return damped_ ? cn_[b] : 0.0; }
+    double c_shear(std::size_t b) const { return damped_ ? cs_[b] : 0.0; }
+    double c_twist(std::size_t b) const { return damped_ ? ct_[b] : 0.0; }
+    double c_bend(std::size_t b) const { return damped_ ? cb_[b] : 0.0; }
 
     /// Bonds incident on particle i: the entries of incident() in
     /// [incident_begin(i), incident_begin(i+1)) are bond indices.
@@ -123,6 +147,8 @@ namespace floe::particles
     std::vector<std::uint32_t> i_, j_;
     std::vector<std::uint8_t>  intact_;
     std::vector<double> kn_, ks_, kt_, kb_;   // p_n, p_s, twist, bending
+    std::vector<double> cn_, cs_, ct_, cb_;   // their dashpots (damped_ only)
+    bool damped_ = false;
     // Section constants as the step loop uses them (multiplications only):
     // 1/A, R/I, R/J, 1/b_n, and the lever ratio r_i/(r_i+r_j).
     std::vector<double> inv_area_, r_over_i_, r_over_j_, lever_ratio_;
@@ -134,6 +160,10 @@ namespace floe::particles
     std::vector<Vec3>   fs_, mb_;
     // Per-step results: force on i, torque on i, torque on j.
     std::vector<Vec3> force_i_, torque_i_, torque_j_;
+    // Their dashpot shares (damped_ only), for the integrator's ledger, in
+    // single precision: they only book the dashpots' work (a 1e-7 relative
+    // error on a loss), and a bond-bound step pays for their memory traffic.
+    std::vector<Eigen::Vector3f> viscous_i_, viscous_torque_i_, viscous_torque_j_;
     std::vector<std::uint32_t> incident_start_, incident_;
     std::vector<BreakEvent> events_;
     std::size_t n_broken_ = 0, n_broken_tension_ = 0, n_broken_shear_ = 0;

@@ -134,8 +134,11 @@ namespace floe::particles
   /// by Lanczos iteration (matrix-free, the element kinematics of
   /// element_matrix()). Ritz values approach lambda_max from below and the
   /// extreme one converges fast; iterate until it is stationary.
+  /// damping = true: the same for the bond dashpots' mass-scaled damping
+  /// matrix M^-1/2 C M^-1/2 (same kinematics, dashpot constants for the
+  /// spring constants).
   double lanczos_bond_lambda_max(const ParticleStorage &p, const BondList &bonds,
-                                 unsigned int max_iterations)
+                                 unsigned int max_iterations, bool damping)
   {
     const std::size_t n = p.n_particles(), dofs = 6 * n;
     if (bonds.n_intact() == 0)
@@ -167,8 +170,12 @@ namespace floe::particles
           const double et = nn.dot(dt);
           const Vec3 eb = dt - nn.dot(dt) * nn;
           // generalised forces D e
-          const double fn = bonds.kn(b) * en, ft = bonds.k_twist(b) * et;
-          const Vec3 fs = bonds.ks(b) * es, fb = bonds.k_bend(b) * eb;
+          const double kn = damping ? bonds.c_normal(b) : bonds.kn(b);
+          const double ks = damping ? bonds.c_shear(b) : bonds.ks(b);
+          const double kt = damping ? bonds.c_twist(b) : bonds.k_twist(b);
+          const double kb = damping ? bonds.c_bend(b) : bonds.k_bend(b);
+          const double fn = kn * en, ft = kt * et;
+          const Vec3 fs = ks * es, fb = kb * eb;
           // y += B^T f
           const Vec3 fu = fn * nn + fs; // on u_j (+), u_i (-)
           const Vec3 fti = -li * nn.cross(fs) - ft * nn - fb;
@@ -244,7 +251,7 @@ namespace floe::particles
     // eigenvalue). Contacts and walls, whose directions are not known in
     // advance, get a direction-independent Gershgorin bound; by Weyl's
     // inequality the two parts add.
-    Rows bond_rows(n), extra(n), damp(n);
+    Rows bond_rows(n), extra(n), damp(n), bond_damp(n);
     std::vector<int> n_bonds(n, 0);
     double k_max = 0.0, m_min = p.mass(0);
     for (std::size_t i = 0; i < n; ++i)
@@ -258,6 +265,9 @@ namespace floe::particles
         const std::uint32_t i = g.i, j = g.j;
         bond_rows.add(element_matrix(g.n, g.li, g.lj, bonds.kn(b), bonds.ks(b),
                                      bonds.k_twist(b), bonds.k_bend(b)), i, j, p);
+        if (bonds.damped()) // the bond dashpots share the springs' kinematics
+          bond_damp.add(element_matrix(g.n, g.li, g.lj, bonds.c_normal(b), bonds.c_shear(b),
+                                       bonds.c_twist(b), bonds.c_bend(b)), i, j, p);
         ++n_bonds[i];
         ++n_bonds[j];
         k_max = std::max(k_max, bonds.kn(b));
@@ -299,7 +309,24 @@ namespace floe::particles
         extra_bound = std::max(extra_bound, extra.bound(i));
         gamma       = std::max(gamma, damp.bound(i));
       }
-    const double bonds_lanczos = lanczos_bond_lambda_max(p, bonds, in.lanczos_iterations);
+    const double bonds_lanczos = lanczos_bond_lambda_max(p, bonds, in.lanczos_iterations, false);
+    // The bond dashpots: their exact top eigenvalue (Lanczos), never above
+    // their Gershgorin bound, added to the contacts' by Weyl. Pairing the
+    // top damping rate with the top frequency is the worst case when the
+    // two matrices share their modes (proportional damping); the Gershgorin
+    // pair in critical_bound stays rigorous.
+    double gamma_bound = gamma;
+    if (bonds.damped())
+      {
+        double bond_gamma_bound = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+          if (n_bonds[i] > 0)
+            bond_gamma_bound = std::max(bond_gamma_bound, bond_damp.bound(i));
+        const double bond_gamma =
+          std::min(lanczos_bond_lambda_max(p, bonds, in.lanczos_iterations, true), bond_gamma_bound);
+        gamma_bound = gamma + bond_gamma_bound;
+        gamma += bond_gamma;
+      }
     // Never trust the Lanczos value above the rigorous bound.
     const double lambda       = std::min(bonds_lanczos, bonds_bound) + extra_bound;
     const double lambda_bound = bonds_bound + extra_bound;
@@ -309,13 +336,13 @@ namespace floe::particles
         est.limited_by = "nothing";
         return est;
       }
-    auto limit = [gamma](double L) {
-      return 2.0 / L * (std::sqrt(L + 0.25 * gamma * gamma) - 0.5 * gamma);
+    auto limit = [](double L, double G) {
+      return 2.0 / L * (std::sqrt(L + 0.25 * G * G) - 0.5 * G);
     };
     est.omega_max      = std::sqrt(lambda);
     est.damping_rate   = gamma;
-    est.critical       = limit(lambda);
-    est.critical_bound = limit(lambda_bound);
+    est.critical       = limit(lambda, gamma);
+    est.critical_bound = limit(lambda_bound, gamma_bound);
     est.single_spring  = k_max > 0 ? std::sqrt(m_min / k_max) : 0.0;
     est.limited_by     = bonds_lanczos >= extra_bound ? "bonds" : (in.wall_law ? "walls" : "contacts");
     return est;

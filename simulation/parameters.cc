@@ -192,6 +192,14 @@ namespace floe::simulation
                       "beta |M_b| R/I, tau = |F_s|/A + beta |M_t| R/J (Potyondy's "
                       "moment-contribution factor). The moments act on the particles "
                       "in full whatever beta is.");
+    prm.declare_entry("Normal damping ratio", "0", Double(0, 1),
+                      "Dashpot in parallel with the bond's normal and bending springs, "
+                      "as a fraction of their critical damping on the pair's effective "
+                      "mass and moment of inertia, c = 2 zeta sqrt(m_eff k). It takes the "
+                      "lattice's vibration (the waves a failing bond releases) and never "
+                      "breaks a bond. 0: undamped bonds (the lab calibration's).");
+    prm.declare_entry("Tangential damping ratio", "0", Double(0, 1),
+                      "The same for the bond's shear and twisting springs.");
     prm.leave_subsection();
 
     prm.enter_subsection("Walls");
@@ -481,6 +489,8 @@ namespace floe::simulation
                          : particles::BondFailureCriterion::tension_shear;
     c.bond.friction_angle = prm.get_double("Friction angle") * M_PI / 180.0;
     c.bond.moment_contribution = prm.get_double("Moment contribution");
+    c.bond.normal_damping_ratio     = prm.get_double("Normal damping ratio");
+    c.bond.tangential_damping_ratio = prm.get_double("Tangential damping ratio");
     prm.leave_subsection();
 
     prm.enter_subsection("Walls");

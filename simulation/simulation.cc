@@ -405,7 +405,9 @@ namespace floe::simulation
     if (par_.has("bonds"))
       {
         dealii::TimerOutput::Scope s(timers, "bonds");
-        bonds_.compute(particles_, dt_, time_, nullptr);
+        double damped = 0.0; // the bond dashpots' old-velocity half
+        bonds_.compute(particles_, dt_, time_, nullptr, &damped);
+        dissipated_ += damped;
       }
     if (par_.has("contact") && dem_pairs_)
       {

@@ -47,6 +47,7 @@ endfunction()
 
 floe_particle_test(floe_contact_law_tests unit unit/contact_law_test.cc)
 floe_particle_test(floe_bond_tests unit unit/bond_test.cc)
+floe_particle_test(floe_bond_damping_tests unit unit/bond_damping_test.cc)
 floe_particle_test(floe_symmetry_tests unit unit/symmetry_test.cc)
 floe_particle_test(floe_conservation_tests unit unit/conservation_test.cc)
 floe_particle_test(floe_neighbor_list_tests unit unit/neighbor_list_test.cc)

@@ -108,7 +108,11 @@ namespace floe::test
         rebuild();
       p.clear_forces();
       if (use_bonds)
-        bonds.compute(p, dt, time, &bond_energy);
+        {
+          double damped = 0.0;
+          bonds.compute(p, dt, time, &bond_energy, &damped);
+          dissipated += damped;
+        }
       if (use_contacts)
         {
           particles::ContactEnergy e;

@@ -256,6 +256,135 @@ namespace
       }
   }
 
+  /// Mass-scaled damping M^-1/2 C M^-1/2 of damped bonds, measured like
+  /// the stiffness: a unit velocity over a step eps gives the force
+  /// -K e_j eps - C e_j; K eps is taken off with K from measured_stiffness.
+  Eigen::MatrixXd measured_damping(const particles::ParticleStorage &p0,
+                                   const particles::BondParameters &b)
+  {
+    const std::size_t n = p0.n_particles(), dofs = 6 * n;
+    particles::BondParameters undamped = b;
+    undamped.normal_damping_ratio = undamped.tangential_damping_ratio = 0.0;
+    const Eigen::MatrixXd K = measured_stiffness(p0, undamped);
+    Eigen::MatrixXd C(dofs, dofs);
+    Eigen::VectorXd scale(dofs);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d)
+        {
+          scale[6 * i + d]     = 1.0 / std::sqrt(p0.mass(i));
+          scale[6 * i + 3 + d] = 1.0 / std::sqrt(p0.inertia(i));
+        }
+    const double eps = 1e-9;
+    for (std::size_t col = 0; col < dofs; ++col)
+      {
+        particles::ParticleStorage p = p0;
+        particles::BondList        bonds;
+        particles::bond_touching_pairs(p, bonds, b, 0);
+        bonds.finalize(n);
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            p.velocity[i].setZero();
+            p.angular_velocity[i].setZero();
+          }
+        const std::size_t i = col / 6, c = col % 6;
+        (c < 3 ? p.velocity[i][c] : p.angular_velocity[i][c - 3]) = 1.0;
+        p.clear_forces();
+        bonds.compute(p, eps, 0.0, nullptr);
+        for (std::size_t k = 0; k < n; ++k)
+          for (int d = 0; d < 3; ++d)
+            {
+              C(6 * k + d, col)     = -p.force[k][d];
+              C(6 * k + 3 + d, col) = -p.torque[k][d];
+            }
+      }
+    return scale.asDiagonal() * C * scale.asDiagonal() - eps * K;
+  }
+
+  /// Spectral radius of one symplectic Euler step of x'' = -K x - C x'
+  /// (dashpot on the old velocity): v' = v - h (K x + C v), x' = x + h v'.
+  double amplification(const Eigen::MatrixXd &K, const Eigen::MatrixXd &C, double h)
+  {
+    const Eigen::Index N = K.rows();
+    const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(N, N);
+    Eigen::MatrixXd G(2 * N, 2 * N);
+    G.topLeftCorner(N, N)     = I - h * h * K; // x' = x + h v'
+    G.topRightCorner(N, N)    = h * (I - h * C);
+    G.bottomLeftCorner(N, N)  = -h * K;
+    G.bottomRightCorner(N, N) = I - h * C;
+    Eigen::EigenSolver<Eigen::MatrixXd> es(G, false);
+    return es.eigenvalues().cwiseAbs().maxCoeff();
+  }
+
+  // Damped bonds (BondParameters::normal_damping_ratio, tangential): the
+  // estimate pairs the top damping rate (Lanczos on the mass-scaled C) with
+  // the top frequency. The exact limit of a small damped lattice comes from
+  // the spectral radius of the step's amplification matrix, by bisection.
+  TEST(CriticalTimeStep, DampedLatticeNeverAboveExactLimit)
+  {
+    const double D = 0.02;
+    for (double zeta : {0.1, 0.7})
+      {
+        SCOPED_TRACE("zeta " + std::to_string(zeta));
+        test::Scene s;
+        particles::HcpBox box;
+        box.upper    = Vec3(0.06, 0.05, 0.05); // ~30 spheres
+        box.diameter = D;
+        particles::add_hcp_particles(s.p, box, 900.0, 0.0);
+        particles::BondParameters b = strong_bond(0.3);
+        b.normal_damping_ratio = b.tangential_damping_ratio = zeta;
+        particles::bond_touching_pairs(s.p, s.bonds, b, 0);
+        s.use_bonds = true;
+        s.finalize(0.0);
+        ASSERT_GT(s.p.n_particles(), 10u);
+        ASSERT_TRUE(s.bonds.damped());
+
+        particles::BondParameters undamped = b;
+        undamped.normal_damping_ratio = undamped.tangential_damping_ratio = 0.0;
+        Eigen::MatrixXd K = measured_stiffness(s.p, undamped);
+        K = 0.5 * (K + K.transpose());
+        Eigen::MatrixXd C = measured_damping(s.p, b);
+        // A dashpot law has a symmetric, positive semi-definite damping.
+        EXPECT_LE((C - C.transpose()).norm(), 1e-6 * C.norm());
+        C = 0.5 * (C + C.transpose());
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ec(C, Eigen::EigenvaluesOnly);
+        EXPECT_GT(ec.eigenvalues().minCoeff(), -1e-6 * ec.eigenvalues().maxCoeff());
+
+        // Exact limit: the largest h with spectral radius <= 1 (bisection
+        // from the undamped limit 2/omega_max, which damping only lowers).
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> ek(K, Eigen::EigenvaluesOnly);
+        double lo = 0.0, hi = 2.0 / std::sqrt(ek.eigenvalues().maxCoeff());
+        for (int it = 0; it < 40; ++it)
+          {
+            const double h = 0.5 * (lo + hi);
+            (amplification(K, C, h) <= 1.0 + 1e-7 ? lo : hi) = h; // rigid modes: |l| = 1 (a Jordan pair, 1e-8 of round-off)
+          }
+        const double exact = lo;
+
+        const particles::TimeStepEstimate est = particles::critical_time_step(s.p, s.bonds, {});
+        test::report("damped lattice: estimate / exact, zeta " + std::to_string(zeta),
+                     est.critical, exact);
+        test::report("damped lattice: Gershgorin bound / exact", est.critical_bound, exact);
+        EXPECT_LE(est.critical, exact * (1 + 1e-6));
+        EXPECT_LE(est.critical_bound, exact * (1 + 1e-9));
+        // ... and not needlessly small: the step is what a damped run pays.
+        EXPECT_GT(est.critical, 0.8 * exact);
+
+        // 0.9 x the estimate is stable (the dashpots take energy), just
+        // above the exact limit is not.
+        s.dt = 0.9 * est.critical;
+        const auto [first, second] = run_energy(s, 4000, 7);
+        EXPECT_LT(std::max(first, second), 14.0);
+        EXPECT_LT(second, first);
+        test::Scene u;
+        u.p = s.p;
+        particles::bond_touching_pairs(u.p, u.bonds, b, 0);
+        u.use_bonds = true;
+        u.finalize(0.0);
+        u.dt = 1.05 * exact;
+        EXPECT_GT(run_energy(u, 3000, 7).second, 1e6);
+      }
+  }
+
   // One sphere pressed on a wall: normal spring-dashpot (k_w, C_n) and the
   // tangential spring-dashpot coupled to rolling (k_t, C_s; effective
   // inverse mass 1/m + r^2/I = 3.5/m). Symplectic Euler with the dashpot on

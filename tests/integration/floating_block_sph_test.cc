@@ -31,6 +31,7 @@ namespace
   struct FloatResult
   {
     double freeboard = 0, expected_bulk = 0, expected_nodal = 0, max_ice_speed = 0;
+    double freeboard_min = 1e9, freeboard_max = -1e9; ///< over the averaging window
   };
 
   FloatResult run_floating(double rho_dem, double t_end)
@@ -91,40 +92,60 @@ namespace
     std::vector<double> z0(n_ice);
     for (std::size_t i = 0; i < n_ice; ++i)
       z0[i] = sc.p.position[i].z();
+    // The block and the water surface: the block's top (top centres + s/2,
+    // moved with the block's mean displacement) and the water level (mean
+    // top of the water columns 2h or more from the block, + dx/2).
+    const Vec3 lo = box.lower - Vec3(2.4 * D, 2.4 * D, 0), hi = box.upper + Vec3(2.4 * D, 2.4 * D, 0);
+    auto block_top = [&]() {
+      double dz = 0;
+      for (std::size_t i = 0; i < n_ice; ++i)
+        dz += sc.p.position[i].z() - z0[i];
+      return box.lower.z() + (N - 1) * s + s / 2 + dz / n_ice;
+    };
+    auto water_level = [&]() {
+      std::map<std::pair<int, int>, double> column_top;
+      for (std::size_t i = n_ice; i < sc.p.n_particles(); ++i)
+        {
+          if (sc.p.material_id[i] != particles::water_material)
+            continue;
+          const Vec3 &x = sc.p.position[i];
+          if (x.x() > lo.x() && x.x() < hi.x() && x.y() > lo.y() && x.y() < hi.y())
+            continue;
+          auto key = std::make_pair(int(std::floor(x.x() / D)), int(std::floor(x.y() / D)));
+          auto it  = column_top.find(key);
+          if (it == column_top.end() || it->second < x.z())
+            column_top[key] = x.z();
+        }
+      double level = 0;
+      for (const auto &c : column_top)
+        level += c.second;
+      return level / column_top.size() + 0.5 * D;
+    };
+    // The release at half the draft sets the tank sloshing (period about
+    // 2 L / sqrt(g H) = 0.9 s, barely damped at alpha = 0.1): the freeboard
+    // is averaged over the last 1.8 s, sampled every 0.02 s.
+    const double t_average = std::max(0.0, t_end - 1.8);
+    double next_sample = t_average, sum_freeboard = 0;
+    int    n_samples = 0;
     FloatResult res;
     while (sc.time < t_end)
       {
         sc.water_step();
         if (sc.time > t_end - 0.5)
           res.max_ice_speed = std::max(res.max_ice_speed, test::max_speed(sc.p, 0));
+        if (sc.time >= next_sample)
+          {
+            const double f = block_top() - water_level();
+            sum_freeboard += f;
+            res.freeboard_min = std::min(res.freeboard_min, f);
+            res.freeboard_max = std::max(res.freeboard_max, f);
+            ++n_samples;
+            next_sample += 0.02;
+          }
       }
-    double dz = 0;
-    for (std::size_t i = 0; i < n_ice; ++i)
-      dz += sc.p.position[i].z() - z0[i];
-    dz /= n_ice;
-    const double top = box.lower.z() + (N - 1) * s + s / 2 + dz;
-    // Water level: mean top of the water columns 2h or more from the block.
-    std::map<std::pair<int, int>, double> column_top;
-    const Vec3 lo = box.lower - Vec3(2.4 * D, 2.4 * D, 0), hi = box.upper + Vec3(2.4 * D, 2.4 * D, 0);
-    for (std::size_t i = n_ice; i < sc.p.n_particles(); ++i)
-      {
-        if (sc.p.material_id[i] != particles::water_material)
-          continue;
-        const Vec3 &x = sc.p.position[i];
-        if (x.x() > lo.x() && x.x() < hi.x() && x.y() > lo.y() && x.y() < hi.y())
-          continue;
-        auto key = std::make_pair(int(std::floor(x.x() / D)), int(std::floor(x.y() / D)));
-        auto it  = column_top.find(key);
-        if (it == column_top.end() || it->second < x.z())
-          column_top[key] = x.z();
-      }
-    double level = 0;
-    for (const auto &c : column_top)
-      level += c.second;
-    level = level / column_top.size() + 0.5 * D;
     const double rho_nodal = rho_dem + rho_sph;
     const double rho_bulk  = rho_nodal * M_PI / (3.0 * std::sqrt(2.0));
-    res.freeboard      = top - level;
+    res.freeboard      = sum_freeboard / n_samples;
     res.expected_bulk  = N * s * (1 - rho_bulk / rho_w);
     res.expected_nodal = N * s * (1 - rho_nodal / rho_w);
     return res;
@@ -132,18 +153,19 @@ namespace
 } // namespace
 
 // NOT MET, so disabled (run it with --gtest_also_run_disabled_tests): after
-// 6 s the block has settled (ice speed 1.2 mm/s) at a freeboard of 0.1317 m
-// against Archimedes' 0.1149 m (+14.6%; 0.1346 m after 3 s). The excess,
-// 17 mm = 0.34 D, is the gap SPH leaves between the water and the DS
-// parts at the interface (kernel support 2h = 2.4 D); with the DS density
-// counting the water as well (the plain formulation) it was +39%. The
-// issue's 5% needs the interface treated (e.g. a finer water spacing with
-// a per-particle h) - see docs/sph.md.
+// 6 s the block has settled (ice speed 1.2 mm/s); its freeboard averaged
+// over the last 1.8 s is 0.1305 m (0.1251-0.1342 m over the window) against
+// Archimedes' 0.1149 m (+13.6%). The water reaches the block (no gap: the top
+// water particles under it sit closer than the touching distance), so the
+// DS-water pair forces over-support it; giving the DS parts the water's
+// pressure (Adami 2012) made it +19%. See docs/sph.md.
 TEST(FloatingBlockSph, DISABLED_FreeboardInSphWater)
 {
   const FloatResult r = run_floating(300.0, std::getenv("FLOE_FLOAT_T") ? std::atof(std::getenv("FLOE_FLOAT_T")) : 6.0);
   test::report("SPH water: freeboard vs h(1 - rho_bulk/rho_w) (m)", r.freeboard, r.expected_bulk);
   test::report("SPH water: freeboard vs h(1 - rho_nodal/rho_w) (m)", r.freeboard, r.expected_nodal);
   test::report("SPH water: ice max speed, last 0.5 s (m/s)", r.max_ice_speed, 0.0);
+  test::report("SPH water: freeboard, lowest sample of the window (m)", r.freeboard_min, r.expected_bulk);
+  test::report("SPH water: freeboard, highest sample of the window (m)", r.freeboard_max, r.expected_bulk);
   EXPECT_NEAR(r.freeboard, r.expected_bulk, 0.05 * r.expected_bulk);
 }

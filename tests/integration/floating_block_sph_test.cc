@@ -16,7 +16,9 @@
 // SPH density) whose freeboard is 0.70 h = 2.3 dx. Water dx = D = 50 mm,
 // one h = 1.2 D, Tait with c = 10 sqrt(g H_water), alpha = 0.1. The water
 // level is the mean top of the water columns at least 2h away from the
-// block.
+// block. FLOE_FLOAT_T=seconds and FLOE_FLOAT_N=spheres across (6) change
+// the run; FLOE_FLOAT_DIAG=1 prints the water's vertical pressure force on
+// the DS parts by layer (docs/sph.md).
 #include "water_support.h"
 
 #include <gtest/gtest.h>
@@ -34,7 +36,7 @@ namespace
     double freeboard_min = 1e9, freeboard_max = -1e9; ///< over the averaging window
   };
 
-  FloatResult run_floating(double rho_dem, double t_end)
+  FloatResult run_floating(double rho_dem, double t_end, int n_wide = 6)
   {
     const double D = 0.05, r = 0.5 * D, s = D * std::sqrt(2.0 / 3.0), g = 9.81;
     const int    N = 4;
@@ -50,12 +52,14 @@ namespace
     par.skin             = 0.2 * D;
     sc.sph.set_parameters(par);
 
-    const Vec3 tank_lo(0, 0, 0), tank_hi(0.7, 0.6, 0.45);
+    // The tank leaves the same 0.175-0.18 m of water around every block.
+    const double grow = (n_wide - 6) * D;
+    const Vec3 tank_lo(0, 0, 0), tank_hi(0.7 + grow, 0.6 + grow * std::sqrt(3.0) / 2.0, 0.45);
     // The block: 6 D x 6 rows x 4 layers, centred, lowest spheres resting on
     // the still water surface.
     particles::HcpBox box;
     box.diameter = D;
-    const Vec3 ext(6 * D, 5.5 * D * std::sqrt(3.0) / 2.0, (N - 1) * s);
+    const Vec3 ext(n_wide * D, (n_wide - 0.5) * D * std::sqrt(3.0) / 2.0, (N - 1) * s);
     box.lower = Vec3(0.5 * (tank_hi.x() - ext.x()), 0.5 * (tank_hi.y() - ext.y()), H + r);
     box.upper = box.lower + ext;
     particles::add_hcp_particles(sc.p, box, rho_dem, rho_sph * V);
@@ -143,6 +147,47 @@ namespace
             next_sample += 0.02;
           }
       }
+    if (std::getenv("FLOE_FLOAT_DIAG"))
+      {
+        // Vertical pressure force of the water on the DS parts, by layer
+        // and by whether the DS part is on the block's side (an outer row).
+        const double hh = par.smoothing_length;
+        double zmin = 1e9, xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
+        for (std::size_t i = 0; i < n_ice; ++i)
+          {
+            const Vec3 &x = sc.p.position[i];
+            zmin = std::min(zmin, x.z()), xmin = std::min(xmin, x.x()), xmax = std::max(xmax, x.x());
+            ymin = std::min(ymin, x.y()), ymax = std::max(ymax, x.y());
+          }
+        double by_layer[8][2] = {};
+        for (std::size_t i = 0; i < n_ice; ++i)
+          {
+            const Vec3 &xi = sc.p.position[i];
+            const int layer = std::min(7, int(std::lround((xi.z() - zmin) / s)));
+            const bool side = xi.x() < xmin + 0.4 * D || xi.x() > xmax - 0.4 * D ||
+                              xi.y() < ymin + 0.4 * D || xi.y() > ymax - 0.4 * D;
+            const double Vi = sc.p.mass_sph[i] / sc.sph.density(i);
+            for (std::size_t j = n_ice; j < sc.p.n_particles(); ++j)
+              {
+                if (sc.p.material_id[j] != particles::water_material)
+                  continue;
+                const Vec3 r = xi - sc.p.position[j];
+                const double d = r.norm();
+                if (d >= 2 * hh || d == 0)
+                  continue;
+                const double Vj = sc.p.mass_sph[j] / sc.sph.density(j);
+                const double fz = -Vi * Vj * (sc.sph.pressure(i) + sc.sph.pressure(j)) *
+                                  particles::CubicSplineKernel::derivative(d, hh) / d * r.z();
+                by_layer[layer][side ? 1 : 0] += fz;
+              }
+          }
+        double weight = 0;
+        for (std::size_t i = 0; i < n_ice; ++i)
+          weight += sc.p.mass(i) * g;
+        std::printf("DIAG weight %.2f N\n", weight);
+        for (int l = 0; l < 8; ++l)
+          std::printf("DIAG layer %d: interior %.2f N, side %.2f N\n", l, by_layer[l][0], by_layer[l][1]);
+      }
     const double rho_nodal = rho_dem + rho_sph;
     const double rho_bulk  = rho_nodal * M_PI / (3.0 * std::sqrt(2.0));
     res.freeboard      = sum_freeboard / n_samples;
@@ -161,7 +206,8 @@ namespace
 // pressure (Adami 2012) made it +19%. See docs/sph.md.
 TEST(FloatingBlockSph, DISABLED_FreeboardInSphWater)
 {
-  const FloatResult r = run_floating(300.0, std::getenv("FLOE_FLOAT_T") ? std::atof(std::getenv("FLOE_FLOAT_T")) : 6.0);
+  const FloatResult r = run_floating(300.0, std::getenv("FLOE_FLOAT_T") ? std::atof(std::getenv("FLOE_FLOAT_T")) : 6.0,
+                                     std::getenv("FLOE_FLOAT_N") ? std::atoi(std::getenv("FLOE_FLOAT_N")) : 6);
   test::report("SPH water: freeboard vs h(1 - rho_bulk/rho_w) (m)", r.freeboard, r.expected_bulk);
   test::report("SPH water: freeboard vs h(1 - rho_nodal/rho_w) (m)", r.freeboard, r.expected_nodal);
   test::report("SPH water: ice max speed, last 0.5 s (m/s)", r.max_ice_speed, 0.0);

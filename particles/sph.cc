@@ -191,7 +191,8 @@ namespace floe::particles
     // Artificial stress: R = eps |p| for p < 0, scaled by (W(r)/W(dp))^4.
     const double eps      = par_.artificial_stress;
     const double inv_w_dp = eps > 0.0 ? 1.0 / Kernel::value(par_.particle_spacing, h) : 0.0;
-#pragma omp parallel for schedule(dynamic, 128)
+    double artificial_power = 0.0;
+#pragma omp parallel for schedule(dynamic, 128) reduction(+ : artificial_power)
     for (std::size_t i = 0; i < n; ++i)
       {
         const std::uint8_t ki = kind_[i];
@@ -204,7 +205,7 @@ namespace floe::particles
         // neighbours sit at dp, where the term would take 20% of the tension
         // they carry, Fig 8).
         const double Ri = pi < 0.0 && ki != ds ? -eps * pi : 0.0;
-        Vec3 f = Vec3::Zero();
+        Vec3 f = Vec3::Zero(), f_art = Vec3::Zero();
         for (std::uint32_t k = full_start_[i]; k < full_start_[i + 1]; ++k)
           {
             const std::uint32_t j  = full_[k];
@@ -219,12 +220,14 @@ namespace floe::particles
             const double mj = p.mass_sph[j], rhoj = density_[j];
             // Pressure (symmetric, momentum-conserving volume form).
             const double pj = pressure_[j];
-            double coef = -Vi * (mj / rhoj) * (pi + pj);
+            const double coef = -Vi * (mj / rhoj) * (pi + pj);
+            // The artificial terms (their work is booked, not conserved).
+            double art = 0.0;
             if (eps > 0.0 && (Ri > 0.0 || pj < 0.0) && ki != ds && kind_[j] != ds)
               {
                 const double R  = Ri + (pj < 0.0 ? -eps * pj : 0.0);
                 const double fr = Kernel::value(dist, h) * inv_w_dp, f2 = fr * fr;
-                coef -= Vi * (mj / rhoj) * R * f2 * f2;
+                art -= Vi * (mj / rhoj) * R * f2 * f2;
               }
             // Monaghan artificial viscosity, only for approaching pairs.
             const double vr = (vi - p.velocity[j]).dot(r);
@@ -232,12 +235,16 @@ namespace floe::particles
               {
                 const double mu = h * vr / (r2 + eta2);
                 const double Pi = (-alpha * c * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
-                coef -= mi * mj * Pi;
+                art -= mi * mj * Pi;
               }
             f += coef * gradW;
+            f_art += art * gradW;
           }
-        p.force[i] += f;
+        p.force[i] += f + f_art;
+        p.viscous_force[i] += f_art;
+        artificial_power += f_art.dot(vi);
       }
+    artificial_old_half_ = -0.5 * dt_ * artificial_power;
   }
 
   void Sph::compute(ParticleStorage &p, double dt, double max_step)
@@ -259,6 +266,7 @@ namespace floe::particles
   {
     if (!built_ || list_.needs_rebuild(p, max_step))
       rebuild(p);
+    dt_ = dt;
     const bool wendland = par_.kernel == SphKernelType::wendland_c2;
     const std::size_t n = density_.size();
     if (par_.density == SphDensityMethod::summation)
@@ -279,6 +287,15 @@ namespace floe::particles
           if (kind_[i])
             density_[i] += dt * density_rate_[i];
       }
+  }
+
+  double Sph::internal_energy(const ParticleStorage &p) const
+  {
+    double e = 0.0;
+    for (std::size_t i = 0; i < kind_.size() && i < p.n_particles(); ++i)
+      if (kind_[i])
+        e += p.mass_sph[i] * par_.eos.internal_energy(density_[i], rest_density_[i]);
+    return e;
   }
 
   double Sph::cfl_time_step(double v_max) const

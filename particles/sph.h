@@ -107,6 +107,19 @@ namespace floe::particles
     /// compute_pressure_forces forms the pressures).
     void set_density(std::size_t i, double rho) { density_[i] = rho; }
 
+    /// Internal (compression) energy of the SPH nodes, sum_i m_i e(rho_i),
+    /// e = int p/rho^2 drho of the EOS with its cut-off (J). With continuity
+    /// density the volume-form pressure forces exchange exactly this with the
+    /// kinetic energy, boundary particles included (docs/theory.md, "Energy
+    /// bookkeeping").
+    double internal_energy(const ParticleStorage &p) const;
+    /// The old-velocity half, -dt/2 sum_i F_art,i . v_i, of the work the
+    /// artificial viscosity and artificial stress took in the last
+    /// compute() (J); their forces also go to ParticleStorage::viscous_force
+    /// so that the integrator books the new-velocity half, as for the
+    /// contact dashpots. Add it to the dissipated energy.
+    double artificial_work_old_half() const { return artificial_old_half_; }
+
     /// CFL step 0.25 h / (c + v_max) (Monaghan 1992); v_max: the largest
     /// speed the flow is expected to reach (m/s).
     double cfl_time_step(double v_max) const;
@@ -155,5 +168,6 @@ namespace floe::particles
     std::vector<std::uint32_t> full_start_, full_;
     std::vector<std::uint32_t> fill_;
     std::size_t n_of_[4] = {0, 0, 0, 0};
+    double      dt_ = 0.0, artificial_old_half_ = 0.0;
   };
 } // namespace floe::particles

@@ -30,6 +30,12 @@ namespace floe::particles
     {
       return rho0 * (1.0 + p / (rho0 * c * c));
     }
+    /// Internal energy per unit mass, e = int_rho0^rho p/rho'^2 drho'
+    /// = c^2 (ln(rho/rho0) + rho0/rho - 1) (zero at rest, >= 0).
+    static inline double internal_energy(double rho, double rho0, double c, double /*gamma*/)
+    {
+      return c * c * (std::log(rho / rho0) + rho0 / rho - 1.0);
+    }
   };
 
   struct TaitEos
@@ -42,6 +48,14 @@ namespace floe::particles
     static inline double density(double p, double rho0, double c, double gamma)
     {
       return rho0 * std::pow(1.0 + gamma * p / (rho0 * c * c), 1.0 / gamma);
+    }
+    /// e = int_rho0^rho p/rho'^2 drho' = B [((rho/rho0)^(gamma-1) - 1) /
+    /// ((gamma - 1) rho0) + 1/rho - 1/rho0], B = rho0 c^2/gamma.
+    static inline double internal_energy(double rho, double rho0, double c, double gamma)
+    {
+      const double B = rho0 * c * c / gamma;
+      return B * ((std::pow(rho / rho0, gamma - 1.0) - 1.0) / ((gamma - 1.0) * rho0) + 1.0 / rho -
+                  1.0 / rho0);
     }
   };
 
@@ -73,6 +87,28 @@ namespace floe::particles
                          ? TaitEos::pressure(rho, rho0, sound_speed, gamma)
                          : LinearGruneisenEos::pressure(rho, rho0, sound_speed, gamma);
       return std::max(p, -cutoff);
+    }
+    /// Internal energy per unit mass at density rho, int_rho0^rho p/rho'^2
+    /// drho' of the pressure with its cut-off: below the density rho_c at
+    /// which p = -P_C, the pressure stays -P_C and adds P_C (1/rho - 1/rho_c).
+    double internal_energy(double rho, double rho0) const
+    {
+      auto e = [&](double r) {
+        return type == SphEosType::tait
+                 ? TaitEos::internal_energy(r, rho0, sound_speed, gamma)
+                 : LinearGruneisenEos::internal_energy(r, rho0, sound_speed, gamma);
+      };
+      const double rho_c = cutoff < pressure_scale(rho0) ? density(-cutoff, rho0) : 0.0;
+      if (rho >= rho_c)
+        return e(rho);
+      return e(rho_c) + cutoff * (1.0 / rho - 1.0 / rho_c);
+    }
+    /// The EOS's pressure at zero density (its largest tension), -rho0 c^2
+    /// (Gruneisen) or -B (Tait): a cut-off above it is never reached.
+    double pressure_scale(double rho0) const
+    {
+      return type == SphEosType::tait ? rho0 * sound_speed * sound_speed / gamma
+                                      : rho0 * sound_speed * sound_speed;
     }
     /// Density at pressure p (p >= -P_C).
     double density(double p, double rho0) const

@@ -445,6 +445,7 @@ namespace floe::simulation
           }
         else
           sph_.compute(particles_, dt_, last_step_max_);
+        dissipated_ += sph_.artificial_work_old_half(); // artificial viscosity and stress
       }
     if (hydrostatic_)
       {
@@ -508,6 +509,8 @@ namespace floe::simulation
           e.buoyancy += hydrostatic_->potential(particles_.radius[i], x.z(), gravity_.norm());
       }
     e.water_drag = water_drag_;
+    if (sph_on_)
+      e.sph_internal = sph_.internal_energy(particles_);
     e.bond    = bonds_.total_strain_energy();
     e.contact      = contact_energy_;
     e.wall_contact = wall_energy_;
@@ -583,6 +586,8 @@ namespace floe::simulation
         row.push_back(v_water);
         if (hydrostatic_)
           row.insert(row.end(), {e.buoyancy, e.water_drag});
+        if (sph_on_)
+          row.push_back(e.sph_internal);
       }
     if (structure_)
       {
@@ -739,6 +744,11 @@ namespace floe::simulation
           {
             columns.insert(columns.end(), {"buoyancy_energy", "water_drag_energy"});
             units.insert(units.end(), {"J", "J"});
+          }
+        if (sph_on_)
+          {
+            columns.push_back("sph_internal_energy");
+            units.push_back("J");
           }
       }
     if (structure_)

@@ -43,10 +43,14 @@ namespace floe::simulation
     /// Hydrostatic water: buoyancy potential, and the energy the drag took
     /// (particles/hydrostatic_water.h).
     double buoyancy = 0, water_drag = 0;
+    /// SPH: the nodes' compression energy sum m e(rho) (particles/sph.h);
+    /// the artificial viscosity's and stress's work is in `dissipated`.
+    double sph_internal = 0;
     /// Mechanical energy held by the system now.
     double total() const
     {
-      return kinetic + bond + contact + wall_contact + gravity + buoyancy + structure;
+      return kinetic + bond + contact + wall_contact + gravity + buoyancy + structure +
+             sph_internal;
     }
     /// Energy balance error: held + lost - (initial + work put in). Zero for
     /// an exact integrator; the stability suite bounds it.

@@ -37,11 +37,12 @@ namespace
     std::vector<double> T, Z; // T = t sqrt(2g/a), Z/a
   };
 
-  FrontRecord run_dam_break(int per_a, double T_end)
+  /// The collapsing column: water a wide and 2a high at the back wall of
+  /// a tank 5a long, a slab 4 dx thick (quasi-2D), dt_factor x the CFL step.
+  void build_dam_break(test::WaterScene &s, int per_a, double dt_factor = 1.0)
   {
-    const double a = 2.25 * 0.0254, g = 9.81, rho0 = 1000.0;
+    const double a = 2.25 * 0.0254, g = 9.81;
     const double dx = a / per_a;
-    test::WaterScene s;
     particles::SphParameters par;
     par.smoothing_length = 1.3 * dx;
     par.eos.type         = particles::SphEosType::tait;
@@ -66,8 +67,15 @@ namespace
     particles::add_tank_boundary(s.p, s.sph, t);
     s.use_sph = true;
     s.gravity = Vec3(0, 0, -g);
-    s.dt      = s.sph.cfl_time_step(std::sqrt(2 * g * 2 * a));
+    s.dt      = dt_factor * s.sph.cfl_time_step(std::sqrt(2 * g * 2 * a));
+  }
 
+  FrontRecord run_dam_break(int per_a, double T_end)
+  {
+    const double a = 2.25 * 0.0254, g = 9.81;
+    const double dx = a / per_a;
+    test::WaterScene s;
+    build_dam_break(s, per_a);
     FrontRecord r;
     const double T_scale = std::sqrt(2 * g / a);
     double next = 0.0;
@@ -126,6 +134,79 @@ namespace
 } // namespace
 
 #ifndef FLOE_SLOW
+// The SPH energy ledger (docs/theory.md, "Energy bookkeeping"): with
+// continuity density the volume-form pressure forces exchange kinetic
+// energy with the internal energy sum m e(rho), e = int p/rho^2 drho, of
+// water and boundary particles alike, and the artificial viscosity's work
+// is booked at the step's mean velocity. Over the collapse to T = 2 (most of
+// the released potential energy is taken by the viscosity in the surge),
+// kinetic + gravity + internal + dissipated must stay the initial energy.
+// The residual is the time integration's: halving the step must shrink it.
+double dam_break_ledger_residual(double dt_factor, double *released, double *internal_max)
+{
+  const double a = 2.25 * 0.0254, g = 9.81;
+  test::WaterScene s;
+  build_dam_break(s, 10, dt_factor);
+  const std::size_t n = s.p.n_particles();
+  std::vector<Vec3> v_before(n);
+  auto potential = [&](const std::vector<Vec3> *v_half) {
+    // gravity at x_n (the positions the forces saw), kinetic 1/2 m
+    // v_{n-1/2}.v_{n+1/2}: the pair symplectic Euler conserves.
+    double e = s.sph.internal_energy(s.p) + s.dissipated;
+    for (std::size_t i = 0; i < n; ++i)
+      if (s.p.inv_mass[i] > 0.0)
+        {
+          const Vec3 &v = s.p.velocity[i];
+          const Vec3  x = v_half ? Vec3(s.p.position[i] - v * s.dt) : s.p.position[i];
+          e += s.p.mass(i) * g * x.z() + 0.5 * s.p.mass(i) * v.dot(v_half ? (*v_half)[i] : v);
+        }
+    return e;
+  };
+  const double e0 = potential(nullptr);
+  double worst = 0.0, pe_min = e0;
+  const double T_scale = std::sqrt(2 * g / a);
+  while (s.time * T_scale <= 2.0)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        v_before[i] = s.p.velocity[i];
+      s.water_step();
+      worst = std::max(worst, std::abs(potential(&v_before) - e0));
+      *internal_max = std::max(*internal_max, s.sph.internal_energy(s.p));
+      double pe = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (s.p.inv_mass[i] > 0.0)
+          pe += s.p.mass(i) * g * s.p.position[i].z();
+      pe_min = std::min(pe_min, pe);
+    }
+  double pe0 = 0.0; // the initial potential energy, for the scale
+  {
+    test::WaterScene s0;
+    build_dam_break(s0, 10, dt_factor);
+    for (std::size_t i = 0; i < s0.p.n_particles(); ++i)
+      if (s0.p.inv_mass[i] > 0.0)
+        pe0 += s0.p.mass(i) * g * s0.p.position[i].z();
+  }
+  *released = pe0 - pe_min;
+  return worst;
+}
+
+TEST(DamBreak, EnergyLedgerCloses)
+{
+  double released = 0.0, released_half = 0.0, internal = 0.0, internal_half = 0.0;
+  const double r1 = dam_break_ledger_residual(1.0, &released, &internal);
+  const double r2 = dam_break_ledger_residual(0.5, &released_half, &internal_half);
+  test::report("dam break: largest internal energy / released", internal / released, 0.0);
+  test::report("dam break: worst ledger residual / released potential energy", r1 / released, 0.0);
+  test::report("dam break, half the step: residual / released", r2 / released_half, 0.0);
+  EXPECT_GT(released, 0.0);
+  // Measured to T = 2: 0.19% at the CFL step, 0.096% at half of it (first
+  // order in the step); the internal energy reaches 19% of the released
+  // energy, so a ledger without it, or without either half of the
+  // viscosity's work, fails the 1% bound by far.
+  EXPECT_LT(r1 / released, 0.01);
+  EXPECT_LT(r2, 0.75 * r1); // the residual is the step's, not a missing term
+}
+
 TEST(DamBreak, SurgeFrontAgainstMartinMoyce)
 {
   check_against_martin_moyce(run_dam_break(10, 3.0), "dam break a/dx=10", "a-dx10");

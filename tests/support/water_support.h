@@ -55,6 +55,8 @@ namespace floe::test
         }
       else if (use_sph)
         sph.compute(p, dt, last_step_max);
+      if (use_sph)
+        dissipated += sph.artificial_work_old_half();
       if (hydrostatic)
         hydrostatic->compute(p, gravity);
       double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)

@@ -237,10 +237,11 @@ namespace floe::particles
                 const double Pi = (-alpha * c * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
                 art -= mi * mj * Pi;
               }
-            f += coef * gradW;
-            f_art += art * gradW;
+            f += (coef + art) * gradW;
+            if (art != 0.0) // separating pairs under compression: most of them
+              f_art += art * gradW;
           }
-        p.force[i] += f + f_art;
+        p.force[i] += f;
         p.viscous_force[i] += f_art;
         artificial_power += f_art.dot(vi);
       }

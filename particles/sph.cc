@@ -238,7 +238,7 @@ namespace floe::particles
                 art -= mi * mj * Pi;
               }
             f += (coef + art) * gradW;
-            if (art != 0.0) // separating pairs under compression: most of them
+            if (art != 0.0) // most pairs carry none (separating, no tension)
               f_art += art * gradW;
           }
         p.force[i] += f;

@@ -31,10 +31,13 @@ namespace floe::particles
       return rho0 * (1.0 + p / (rho0 * c * c));
     }
     /// Internal energy per unit mass, e = int_rho0^rho p/rho'^2 drho'
-    /// = c^2 (ln(rho/rho0) + rho0/rho - 1) (zero at rest, >= 0).
+    /// = c^2 (ln(rho/rho0) + rho0/rho - 1) (zero at rest, >= 0), written in
+    /// x = rho/rho0 - 1 with log1p so that the O(x^2) result near rest keeps
+    /// its digits.
     static inline double internal_energy(double rho, double rho0, double c, double /*gamma*/)
     {
-      return c * c * (std::log(rho / rho0) + rho0 / rho - 1.0);
+      const double x = (rho - rho0) / rho0;
+      return c * c * (std::log1p(x) - x / (1.0 + x));
     }
   };
 
@@ -51,11 +54,12 @@ namespace floe::particles
     }
     /// e = int_rho0^rho p/rho'^2 drho' = B [((rho/rho0)^(gamma-1) - 1) /
     /// ((gamma - 1) rho0) + 1/rho - 1/rho0], B = rho0 c^2/gamma.
+    /// (in x = rho/rho0 - 1 with expm1 and log1p, to keep the O(x^2) digits)
     static inline double internal_energy(double rho, double rho0, double c, double gamma)
     {
-      const double B = rho0 * c * c / gamma;
-      return B * ((std::pow(rho / rho0, gamma - 1.0) - 1.0) / ((gamma - 1.0) * rho0) + 1.0 / rho -
-                  1.0 / rho0);
+      const double B = rho0 * c * c / gamma, x = (rho - rho0) / rho0;
+      return B / rho0 *
+             (std::expm1((gamma - 1.0) * std::log1p(x)) / (gamma - 1.0) - x / (1.0 + x));
     }
   };
 

@@ -301,6 +301,52 @@ TEST(SphEos, CutOffHonoured)
     }
 }
 
+// The internal energy per unit mass is the compression work
+// e(rho) = int_rho0^rho p(rho')/rho'^2 drho' of the EOS with its cut-off:
+// checked against Simpson's rule on the pressure itself, across the cut-off
+// density for both EOS (c = 20 m/s and 1650 m/s, P_C = 2 kPa and none).
+TEST(SphEos, InternalEnergyIsTheCompressionWork)
+{
+  for (auto type : {particles::SphEosType::gruneisen, particles::SphEosType::tait})
+    for (double c : {20.0, 1650.0})
+      for (double cutoff : {2000.0, 1e30})
+        {
+          particles::SphEosParameters eos;
+          eos.type        = type;
+          eos.sound_speed = c;
+          eos.cutoff      = cutoff;
+          const double rho0 = 1000.0;
+          // Densities down to below the cut-off's (c = 20: rho_c = 0.995 rho0).
+          for (double ratio : {0.98, 0.995, 0.9999, 1.0, 1.001, 1.02})
+            {
+              const double rho = rho0 * ratio;
+              auto simpson = [&](double a, double b) {
+                const int    n   = 20000; // even
+                const double hs  = (b - a) / n;
+                double       sum = 0.0;
+                for (int k = 0; k <= n; ++k)
+                  {
+                    const double r = a + k * hs;
+                    const double w = (k == 0 || k == n) ? 1.0 : (k % 2 ? 4.0 : 2.0);
+                    sum += w * eos.pressure(r, rho0) / (r * r);
+                  }
+                return sum * hs / 3.0;
+              };
+              // Split at the cut-off's kink, where p reaches -P_C.
+              const double rho_c = cutoff < 1e29 ? eos.density(-cutoff, rho0) : 0.0;
+              const double numeric = rho < rho_c ? simpson(rho0, rho_c) + simpson(rho_c, rho)
+                                                 : simpson(rho0, rho);
+              const double e = eos.internal_energy(rho, rho0);
+              // Simpson on a smooth piece with 20,000 intervals is exact to
+              // far below 1e-8; the closed forms keep their O(x^2) digits
+              // near rest (log1p, expm1).
+              EXPECT_NEAR(e, numeric, 1e-8 * std::abs(numeric) + 1e-12)
+                << "type " << int(type) << " c " << c << " P_C " << cutoff << " rho/rho0 " << ratio;
+              EXPECT_GE(e, -1e-12); // the rest state is the minimum
+            }
+        }
+}
+
 namespace
 {
   /// A free cube of 729 water particles (spacing 0.01 m, h = 1.3 dx,

@@ -60,38 +60,21 @@ namespace floe::particles
     torque_i_.push_back(Vec3::Zero());
     torque_j_.push_back(Vec3::Zero());
     // Dashpots: c = 2 zeta sqrt(m_eff k) of each spring, on the pair's
-    // effective mass and moment of inertia (the node masses m_DEM + m_SPH).
+    // effective mass and moment of inertia (the node masses m_DEM + m_SPH);
+    // zero for an undamped bond. The step loop reads them only if damped_.
     const double zn = par.normal_damping_ratio, zs = par.tangential_damping_ratio;
-    if (zn > 0.0 || zs > 0.0)
-      {
-        if (!damped_)
-          {
-            // Bonds added before the first damped one have no dashpot.
-            const std::size_t before = i_.size() - 1;
-            cn_.assign(before, 0.0);
-            cs_.assign(before, 0.0);
-            ct_.assign(before, 0.0);
-            cb_.assign(before, 0.0);
-            viscous_i_.assign(before, Eigen::Vector3f::Zero());
-            viscous_torque_i_.assign(before, Eigen::Vector3f::Zero());
-            viscous_torque_j_.assign(before, Eigen::Vector3f::Zero());
-          }
-        damped_ = true;
-      }
-    if (damped_)
-      {
-        const double mi = p.mass(i), mj = p.mass(j);
-        const double m_eff = mi * mj / (mi + mj);
-        const double Ii = p.inertia(i), Ij = p.inertia(j);
-        const double I_eff = Ii > 0.0 && Ij > 0.0 ? Ii * Ij / (Ii + Ij) : 0.0;
-        cn_.push_back(2.0 * zn * std::sqrt(m_eff * kn));
-        cs_.push_back(2.0 * zs * std::sqrt(m_eff * ks));
-        ct_.push_back(2.0 * zs * std::sqrt(I_eff * kt_.back()));
-        cb_.push_back(2.0 * zn * std::sqrt(I_eff * kb_.back()));
-        viscous_i_.push_back(Eigen::Vector3f::Zero());
-        viscous_torque_i_.push_back(Eigen::Vector3f::Zero());
-        viscous_torque_j_.push_back(Eigen::Vector3f::Zero());
-      }
+    damped_ = damped_ || zn > 0.0 || zs > 0.0;
+    const double mi = p.mass(i), mj = p.mass(j);
+    const double m_eff = mi * mj / (mi + mj);
+    const double Ii = p.inertia(i), Ij = p.inertia(j);
+    const double I_eff = Ii > 0.0 && Ij > 0.0 ? Ii * Ij / (Ii + Ij) : 0.0;
+    cn_.push_back(2.0 * zn * std::sqrt(m_eff * kn));
+    cs_.push_back(2.0 * zs * std::sqrt(m_eff * ks));
+    ct_.push_back(2.0 * zs * std::sqrt(I_eff * kt_.back()));
+    cb_.push_back(2.0 * zn * std::sqrt(I_eff * kb_.back()));
+    viscous_i_.push_back(Eigen::Vector3f::Zero());
+    viscous_torque_i_.push_back(Eigen::Vector3f::Zero());
+    viscous_torque_j_.push_back(Eigen::Vector3f::Zero());
     return std::uint32_t(i_.size() - 1);
   }
 
@@ -398,12 +381,9 @@ namespace floe::particles
           force_i_[b].setZero();
           torque_i_[b].setZero();
           torque_j_[b].setZero();
-          if (damped_)
-            {
-              viscous_i_[b].setZero();
-              viscous_torque_i_[b].setZero();
-              viscous_torque_j_[b].setZero();
-            }
+          viscous_i_[b].setZero();
+          viscous_torque_i_[b].setZero();
+          viscous_torque_j_[b].setZero();
         }
     std::vector<double> time, sigma, tau;
     std::vector<Vec3>   position;

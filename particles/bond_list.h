@@ -108,10 +108,10 @@ namespace floe::particles
     double k_bend(std::size_t b) const { return kb_[b]; }
     /// Dashpot constants of bond b: normal, shear (N s/m), twist, bending
     /// (N m s/rad); zero for an undamped bond.
-    double c_normal(std::size_t b) const { return damped_ ? cn_[b] : 0.0; }
-    double c_shear(std::size_t b) const { return damped_ ? cs_[b] : 0.0; }
-    double c_twist(std::size_t b) const { return damped_ ? ct_[b] : 0.0; }
-    double c_bend(std::size_t b) const { return damped_ ? cb_[b] : 0.0; }
+    double c_normal(std::size_t b) const { return cn_[b]; }
+    double c_shear(std::size_t b) const { return cs_[b]; }
+    double c_twist(std::size_t b) const { return ct_[b]; }
+    double c_bend(std::size_t b) const { return cb_[b]; }
 
     /// Bonds incident on particle i: the entries of incident() in
     /// [incident_begin(i), incident_begin(i+1)) are bond indices.
@@ -147,7 +147,7 @@ namespace floe::particles
     std::vector<std::uint32_t> i_, j_;
     std::vector<std::uint8_t>  intact_;
     std::vector<double> kn_, ks_, kt_, kb_;   // p_n, p_s, twist, bending
-    std::vector<double> cn_, cs_, ct_, cb_;   // their dashpots (damped_ only)
+    std::vector<double> cn_, cs_, ct_, cb_;   // their dashpots (0: undamped)
     bool damped_ = false;
     // Section constants as the step loop uses them (multiplications only):
     // 1/A, R/I, R/J, 1/b_n, and the lever ratio r_i/(r_i+r_j).
@@ -160,9 +160,10 @@ namespace floe::particles
     std::vector<Vec3>   fs_, mb_;
     // Per-step results: force on i, torque on i, torque on j.
     std::vector<Vec3> force_i_, torque_i_, torque_j_;
-    // Their dashpot shares (damped_ only), for the integrator's ledger, in
-    // single precision: they only book the dashpots' work (a 1e-7 relative
-    // error on a loss), and a bond-bound step pays for their memory traffic.
+    // Their dashpot shares (written only if damped_), for the integrator's
+    // ledger, in single precision: they only book the dashpots' work (a 1e-7
+    // relative error on a loss), and a bond-bound step pays for their memory
+    // traffic.
     std::vector<Eigen::Vector3f> viscous_i_, viscous_torque_i_, viscous_torque_j_;
     std::vector<std::uint32_t> incident_start_, incident_;
     std::vector<BreakEvent> events_;

@@ -30,6 +30,7 @@ namespace
   using particles::Vec3;
 
   constexpr double unbreakable = 1e30;
+  constexpr double measurement_step = 1e-9; ///< eps of the measured matrices (s)
 
   particles::BondParameters strong_bond(double z, double p_r = 1.0)
   {
@@ -158,15 +159,15 @@ namespace
       }
   }
 
-  /// Dense mass-scaled stiffness M^-1/2 K M^-1/2 of the bonded system,
-  /// K measured from the bond law (BondList::compute) one degree of freedom
-  /// at a time: the bond increments are linear in v dt, so a unit velocity
-  /// over a step eps gives exactly -K e_j eps.
-  Eigen::MatrixXd measured_stiffness(const particles::ParticleStorage &p0,
-                                     const particles::BondParameters &b)
+  /// Mass-scaled response M^-1/2 R M^-1/2 of the bond law (BondList::compute)
+  /// to a unit velocity of one degree of freedom at a time over one step of
+  /// length eps: the force is -K e_j eps - C e_j (K the stiffness, C the
+  /// dashpots), and R = -force / (per_eps ? eps : 1).
+  Eigen::MatrixXd measured_response(const particles::ParticleStorage &p0,
+                                    const particles::BondParameters &b, bool per_eps)
   {
     const std::size_t n = p0.n_particles(), dofs = 6 * n;
-    Eigen::MatrixXd K(dofs, dofs);
+    Eigen::MatrixXd R(dofs, dofs);
     Eigen::VectorXd scale(dofs);
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d)
@@ -174,7 +175,7 @@ namespace
           scale[6 * i + d]     = 1.0 / std::sqrt(p0.mass(i));
           scale[6 * i + 3 + d] = 1.0 / std::sqrt(p0.inertia(i));
         }
-    const double eps = 1e-9;
+    const double eps = measurement_step, divide = per_eps ? eps : 1.0;
     for (std::size_t col = 0; col < dofs; ++col)
       {
         particles::ParticleStorage p = p0;
@@ -193,11 +194,20 @@ namespace
         for (std::size_t k = 0; k < n; ++k)
           for (int d = 0; d < 3; ++d)
             {
-              K(6 * k + d, col)     = -p.force[k][d] / eps;
-              K(6 * k + 3 + d, col) = -p.torque[k][d] / eps;
+              R(6 * k + d, col)     = -p.force[k][d] / divide;
+              R(6 * k + 3 + d, col) = -p.torque[k][d] / divide;
             }
       }
-    return scale.asDiagonal() * K * scale.asDiagonal();
+    return scale.asDiagonal() * R * scale.asDiagonal();
+  }
+
+  /// Dense mass-scaled stiffness M^-1/2 K M^-1/2 of the (undamped) bonded
+  /// system: the bond increments are linear in v dt, so a unit velocity over
+  /// a step eps gives exactly -K e_j eps.
+  Eigen::MatrixXd measured_stiffness(const particles::ParticleStorage &p0,
+                                     const particles::BondParameters &b)
+  {
+    return measured_response(p0, b, true);
   }
 
   TEST(CriticalTimeStep, SmallLatticeNeverAboveExactLimit)
@@ -256,48 +266,14 @@ namespace
       }
   }
 
-  /// Mass-scaled damping M^-1/2 C M^-1/2 of damped bonds, measured like
-  /// the stiffness: a unit velocity over a step eps gives the force
-  /// -K e_j eps - C e_j; K eps is taken off with K from measured_stiffness.
+  /// Mass-scaled damping M^-1/2 C M^-1/2 of damped bonds: the response to a
+  /// unit velocity less the springs' share K eps (K of the undamped bonds).
   Eigen::MatrixXd measured_damping(const particles::ParticleStorage &p0,
                                    const particles::BondParameters &b)
   {
-    const std::size_t n = p0.n_particles(), dofs = 6 * n;
     particles::BondParameters undamped = b;
     undamped.normal_damping_ratio = undamped.tangential_damping_ratio = 0.0;
-    const Eigen::MatrixXd K = measured_stiffness(p0, undamped);
-    Eigen::MatrixXd C(dofs, dofs);
-    Eigen::VectorXd scale(dofs);
-    for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d)
-        {
-          scale[6 * i + d]     = 1.0 / std::sqrt(p0.mass(i));
-          scale[6 * i + 3 + d] = 1.0 / std::sqrt(p0.inertia(i));
-        }
-    const double eps = 1e-9;
-    for (std::size_t col = 0; col < dofs; ++col)
-      {
-        particles::ParticleStorage p = p0;
-        particles::BondList        bonds;
-        particles::bond_touching_pairs(p, bonds, b, 0);
-        bonds.finalize(n);
-        for (std::size_t i = 0; i < n; ++i)
-          {
-            p.velocity[i].setZero();
-            p.angular_velocity[i].setZero();
-          }
-        const std::size_t i = col / 6, c = col % 6;
-        (c < 3 ? p.velocity[i][c] : p.angular_velocity[i][c - 3]) = 1.0;
-        p.clear_forces();
-        bonds.compute(p, eps, 0.0, nullptr);
-        for (std::size_t k = 0; k < n; ++k)
-          for (int d = 0; d < 3; ++d)
-            {
-              C(6 * k + d, col)     = -p.force[k][d];
-              C(6 * k + 3 + d, col) = -p.torque[k][d];
-            }
-      }
-    return scale.asDiagonal() * C * scale.asDiagonal() - eps * K;
+    return measured_response(p0, b, false) - measurement_step * measured_stiffness(p0, undamped);
   }
 
   /// Spectral radius of one symplectic Euler step of x'' = -K x - C x'

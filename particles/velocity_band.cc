@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <utility>
 #include <limits>
 
@@ -9,7 +10,7 @@ namespace floe::particles
 {
   void VelocityBand::select(const ParticleStorage &p, std::size_t first, std::size_t last,
                             const Vec3 &drift, const Vec3 &vertical, double depth,
-                            double strip_width)
+                            double strip_width, bool sides)
   {
     index_.clear();
     strip_start_.clear();
@@ -22,22 +23,37 @@ namespace floe::particles
     if (lateral.norm() < 1e-12)
       lateral = n.unitOrthogonal();
     lateral.normalize();
-    double far = std::numeric_limits<double>::max(), side = far;
+    constexpr double big = std::numeric_limits<double>::max();
+    double far = big, left = big, right = -big;
     for (std::size_t i = first; i < last; ++i)
       {
-        far  = std::min(far, p.position[i].dot(n));
-        side = std::min(side, p.position[i].dot(lateral));
+        far   = std::min(far, p.position[i].dot(n));
+        left  = std::min(left, p.position[i].dot(lateral));
+        right = std::max(right, p.position[i].dot(lateral));
       }
-    std::vector<std::pair<long, std::size_t>> strip_of;
+    // A strip is keyed by (edge, position along that edge): 0 the far edge,
+    // strips across the drift; 1 and 2 the lateral edges, strips along it.
+    // A corner node belongs to the far edge's strip.
+    std::vector<std::tuple<int, long, std::size_t>> strip_of;
     for (std::size_t i = first; i < last; ++i)
-      if (p.position[i].dot(n) <= far + depth && p.inv_mass[i] > 0.0)
-        strip_of.emplace_back(long(std::floor((p.position[i].dot(lateral) - side) / strip_width)), i);
+      {
+        if (!(p.inv_mass[i] > 0.0))
+          continue;
+        const double along = p.position[i].dot(n), across = p.position[i].dot(lateral);
+        if (along <= far + depth)
+          strip_of.emplace_back(0, long(std::floor((across - left) / strip_width)), i);
+        else if (sides && (across <= left + depth || across >= right - depth))
+          strip_of.emplace_back(across <= left + depth ? 1 : 2,
+                                long(std::floor((along - far) / strip_width)), i);
+      }
     std::sort(strip_of.begin(), strip_of.end());
     for (std::size_t k = 0; k < strip_of.size(); ++k)
       {
-        if (k == 0 || strip_of[k].first != strip_of[k - 1].first)
+        const bool new_strip = k == 0 || std::get<0>(strip_of[k]) != std::get<0>(strip_of[k - 1]) ||
+                               std::get<1>(strip_of[k]) != std::get<1>(strip_of[k - 1]);
+        if (new_strip)
           strip_start_.push_back(index_.size());
-        index_.push_back(strip_of[k].second);
+        index_.push_back(std::get<2>(strip_of[k]));
       }
     strip_start_.push_back(index_.size());
   }

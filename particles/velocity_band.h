@@ -17,6 +17,12 @@
 // in bending and break bonds along it when the sheet bends. The force the
 // band needs is recorded as its reaction, and its work enters the energy
 // ledger like a wall's.
+//
+// The band may also hold the sheet's two lateral edges (Loading/Band edges
+// = far and sides), in strips two diameters long along the drift: level ice
+// is as unbounded across the drift as along it, and a sheet with free
+// lateral edges lets a radial crack from the structure open it into two
+// halves that move apart, which the ice beside them would not allow.
 #pragma once
 
 #include "particles/particle_storage.h"
@@ -32,10 +38,13 @@ namespace floe::particles
   public:
     /// The band: particles [first, last) whose coordinate along `drift`
     /// is within `depth` of the smallest one (the sheet's far edge), in
-    /// strips `strip_width` wide across the drift. `vertical` is the free
-    /// direction (along gravity; its norm is ignored).
+    /// strips `strip_width` wide across the drift; with `sides`, also those
+    /// within `depth` of the smallest and the largest coordinate across the
+    /// drift (the lateral edges), in strips `strip_width` long along it.
+    /// `vertical` is the free direction (along gravity; its norm is ignored).
     void select(const ParticleStorage &p, std::size_t first, std::size_t last,
-                const Vec3 &drift, const Vec3 &vertical, double depth, double strip_width);
+                const Vec3 &drift, const Vec3 &vertical, double depth, double strip_width,
+                bool sides = false);
 
     std::size_t n_particles() const { return index_.size(); }
     std::size_t n_strips() const { return strip_start_.empty() ? 0 : strip_start_.size() - 1; }

@@ -239,6 +239,14 @@ namespace floe::simulation
                       "Driver = band: the band holds the particles whose coordinate along "
                       "Pusher velocity is within this distance (m) of the far edge; at least "
                       "one particle diameter.");
+    prm.declare_entry("Band edges", "far", Selection("far|far and sides"),
+                      "Driver = band: which edges of the sheet the band holds. far: the far "
+                      "edge only, the lateral edges free (a floe as wide as the sheet). far "
+                      "and sides: also the particles within Band depth of the two lateral "
+                      "edges, in strips two diameters long along the drift, each given the "
+                      "drift as its mean horizontal velocity: level ice as unbounded across "
+                      "the drift as along it, whose far field keeps a radial crack from "
+                      "opening the sheet into halves that move apart.");
     prm.declare_entry("Speed", "0.01", Double(0),
                       "Speed of the moving plate or indenter (m/s); paper: 10 mm/s.");
     prm.declare_entry("Maximum displacement", "0.01", Double(0),
@@ -505,6 +513,7 @@ namespace floe::simulation
     c.pusher_ramp_time = prm.get_double("Pusher ramp time");
     c.driver           = prm.get("Driver");
     c.band_depth       = prm.get_double("Band depth");
+    c.band_edges       = prm.get("Band edges");
     c.max_displacement = prm.get_double("Maximum displacement");
     c.stop_fraction    = prm.get_double("Stop fraction");
     c.span             = prm.get_double("Span");

@@ -62,6 +62,7 @@ namespace floe::simulation
     double pusher_ramp_time = 0.0; ///< s to reach pusher_velocity
     std::string driver      = "pusher"; ///< Test = none: pusher | band
     double band_depth       = 0.0;      ///< driver band: depth from the far edge (m)
+    std::string band_edges  = "far";    ///< driver band: far | far and sides
     bool   float_ice = false;      ///< start the block at its floating equilibrium
     double max_displacement  = 0.01;
     double stop_fraction     = 0.5;

@@ -135,7 +135,7 @@ namespace floe::simulation
     if (par_.driver == "band")
       {
         band_.select(particles_, first, particles_.n_particles(), n, gravity_, par_.band_depth,
-                     2.0 * par_.diameter);
+                     2.0 * par_.diameter, par_.band_edges == "far and sides");
         return;
       }
     // A pusher is a wall: read_case refuses it without the walls effect.
@@ -354,7 +354,9 @@ namespace floe::simulation
                                      "is below it" : "");
     if (band_.n_particles() > 0)
       o << "\n  driver: velocity band of " << band_.n_particles() << " particles within "
-        << par_.band_depth << " m of the far edge, " << band_.n_strips()
+        << par_.band_depth << " m of the far edge"
+        << (par_.band_edges == "far and sides" ? " and of both lateral edges" : "") << ", "
+        << band_.n_strips()
         << " strips (mean horizontal velocity of each prescribed)";
     else if (pusher_ != npos_wall)
       o << "\n  driver: pusher wall at the far edge";

@@ -10,6 +10,7 @@
 //    block moves steadily the band's force is the water's linear drag
 //    c_lin rho_w V_sub v = c_lin M v (Archimedes: rho_w V_sub = M), to 3%,
 //    and its work is the drag's dissipation plus the kinetic energy (3%);
+//    the same with the band on the far and both lateral edges (Band edges);
 //  - a block released off its floating draft bobs and settles: the energy
 //    ledger with the buoyancy potential and the drag's take closes within
 //    1% of the energy the drag took.
@@ -77,8 +78,12 @@ TEST(FreeScene, PusherRampsToTheIceVelocity)
   EXPECT_GT(w.reaction.norm(), 0.0) << "the pusher must be driving the block";
 }
 
-TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
+namespace
 {
+  // Drives the floating block by a band of Band depth 0.06 m on `edges` and
+  // checks where its nodes are and the drag balance.
+  void check_band_carries_the_drag(const std::string &edges)
+  {
   TempDir dir("band");
   const double v = 0.4;
   const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
@@ -87,6 +92,7 @@ TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
                                        {"Loading/Pusher ramp time", "0.1"},
                                        {"Loading/Driver", "band"},
                                        {"Loading/Band depth", "0.06"},
+                                       {"Loading/Band edges", edges},
                                        {"Time/End time", "1.0"}},
                                       dir);
   std::ostringstream info;
@@ -96,8 +102,28 @@ TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
   const auto &p    = sim.particles();
   // Depth 0.06 m = 1.2 D from the far edge: the two rearmost HCP columns
   // (x rows 0.5 D apart in alternate layers), not the whole block.
-  ASSERT_GT(band.n_particles(), 0u);
-  ASSERT_LT(band.n_particles(), p.n_particles() / 3);
+  EXPECT_GT(band.n_particles(), 0u);
+  EXPECT_LT(band.n_particles(), edges == "far" ? p.n_particles() / 3 : p.n_particles());
+  // Every band node lies within the depth of an edge it holds.
+  double x_far = 1e9, y_lo = 1e9, y_hi = -1e9;
+  for (std::size_t i = 0; i < p.n_particles(); ++i)
+    {
+      x_far = std::min(x_far, p.position[i].x());
+      y_lo  = std::min(y_lo, p.position[i].y());
+      y_hi  = std::max(y_hi, p.position[i].y());
+    }
+  std::size_t on_sides_only = 0;
+  for (const std::size_t i : band.indices())
+    {
+      const bool far  = p.position[i].x() <= x_far + 0.06 + 1e-12;
+      const bool side = p.position[i].y() <= y_lo + 0.06 + 1e-12 || p.position[i].y() >= y_hi - 0.06 - 1e-12;
+      EXPECT_TRUE(far || (edges != "far" && side)) << "node " << i << " is in no band edge";
+      on_sides_only += !far;
+    }
+  if (edges == "far")
+    EXPECT_EQ(on_sides_only, 0u);
+  else
+    EXPECT_GT(on_sides_only, 0u) << "the lateral edges are not held";
   EXPECT_TRUE(sim.walls().size() == 0u) << "Driver = band adds no pusher wall";
   sim.run();
   double mass = 0.0, vx = 0.0;
@@ -135,7 +161,7 @@ TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
         sum_y += fy[k];
         ++n;
       }
-  ASSERT_GT(n, 10u);
+  EXPECT_GT(n, 10u);
   const double drag = c.water.linear_drag * mass * v;
   EXPECT_NEAR(sum_x / n, drag, 0.03 * drag);
   EXPECT_NEAR(sum_y / n, 0.0, 0.01 * drag);
@@ -146,6 +172,19 @@ TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
   const double t = sim.time(), ramp = 0.1;
   const double expected = c.water.linear_drag * mass * v * v * (t - 2.0 * ramp / 3.0) + 0.5 * mass * v * v;
   EXPECT_NEAR(band.work(), expected, 0.03 * expected);
+  }
+} // namespace
+
+TEST(FreeScene, VelocityBandDrivesTheSheetAgainstTheDrag)
+{
+  check_band_carries_the_drag("far");
+}
+
+// Band edges = far and sides: the lateral edges join the band in strips
+// along the drift; the band still carries the whole drag, c M v.
+TEST(FreeScene, VelocityBandOnThreeEdgesCarriesTheDrag)
+{
+  check_band_carries_the_drag("far and sides");
 }
 
 TEST(FreeScene, BobbingBlockEnergyBalanceCloses)

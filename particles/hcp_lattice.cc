@@ -11,7 +11,10 @@ namespace floe::particles
   {
     if (!(box.diameter > 0.0))
       throw std::invalid_argument("HCP lattice: the diameter must be positive");
-    const int s = box.stacking_axis, a = (s + 1) % 3, b = (s + 2) % 3;
+    const int s = box.stacking_axis;
+    if (box.row_axis == s || box.row_axis < -1 || box.row_axis > 2)
+      throw std::invalid_argument("HCP lattice: the row axis must lie in the layers");
+    const int a = box.row_axis >= 0 ? box.row_axis : (s + 1) % 3, b = 3 - s - a;
     const Vec3   ext = box.upper - box.lower;
     const double D   = box.diameter;
     const double eps = 1e-9 * D;

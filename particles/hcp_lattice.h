@@ -15,6 +15,10 @@ namespace floe::particles
     Vec3   upper = Vec3::Ones();   ///< opposite corner (m)
     double diameter = 0.02;        ///< sphere diameter D (m)
     int    stacking_axis = 2;      ///< axis normal to the close-packed layers
+    /// Axis of the close-packed rows within a layer; -1: the axis after
+    /// stacking_axis (x for layers normal to z). The lattice breaks most
+    /// easily along its rows, so this is a choice of the weak directions.
+    int    row_axis = -1;
   };
 
   /// Sphere centres of an ABAB... HCP lattice whose centres lie inside the

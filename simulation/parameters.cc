@@ -140,6 +140,12 @@ namespace floe::simulation
                       "loaded along z. Bending: length (x) x width (y) x height (z).");
     prm.declare_entry("Particle diameter", "0.02", Double(0),
                       "DS particle diameter D (m).");
+    prm.declare_entry("Row direction", "x", Selection("x|y"),
+                      "Test = none: the horizontal axis along which the close-packed rows of "
+                      "each HCP layer run. A bonded HCP lattice cracks most easily along its "
+                      "rows: with rows along x (the drift in the field cases) a crack along "
+                      "the drift follows a row and one across it must zigzag; y turns the "
+                      "layers by 90 degrees. The lab specimens keep rows along x.");
     prm.declare_entry("Ice", "true", Bool(),
                       "Test = none: build the bonded HCP ice block (false: water only).");
     prm.declare_entry("Position", "0, 0, 0", List(Double(), 3, 3),
@@ -472,6 +478,7 @@ namespace floe::simulation
     c.ice      = prm.get_bool("Ice");
     c.position = read_vector(prm, "Position");
     c.float_ice = prm.get_bool("Float");
+    c.row_direction = prm.get("Row direction");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");

@@ -64,6 +64,7 @@ namespace floe::simulation
     double band_depth       = 0.0;      ///< driver band: depth from the far edge (m)
     std::string band_edges  = "far";    ///< driver band: far | far and sides
     bool   float_ice = false;      ///< start the block at its floating equilibrium
+    std::string row_direction = "x"; ///< Test = none: HCP rows along x | y
     double max_displacement  = 0.01;
     double stop_fraction     = 0.5;
     double span              = 1.0;

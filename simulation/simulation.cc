@@ -85,6 +85,7 @@ namespace floe::simulation
     box.upper         = box.lower + Vec3(par_.size[0], par_.size[1], par_.size[2]);
     box.diameter      = par_.diameter;
     box.stacking_axis = 2;
+    box.row_axis      = par_.row_direction == "y" ? 1 : 0;
     const std::size_t first =
       particles::add_hcp_particles(particles_, box, par_.dem_density, par_.sph_mass());
     if (par_.has("bonds"))

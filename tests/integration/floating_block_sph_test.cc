@@ -18,7 +18,8 @@
 // level is the mean top of the water columns at least 2h away from the
 // block. FLOE_FLOAT_T=seconds and FLOE_FLOAT_N=spheres across (6) change
 // the run; FLOE_FLOAT_DIAG=1 prints the water's vertical pressure force on
-// the DS parts by layer (docs/sph.md).
+// the DS parts by layer, FLOE_FLOAT_HOLD=d holds the block with its bottom
+// face d below the level and prints the water's force on it (docs/sph.md).
 #include "water_support.h"
 
 #include <gtest/gtest.h>
@@ -132,9 +133,59 @@ namespace
     double next_sample = t_average, sum_freeboard = 0;
     int    n_samples = 0;
     FloatResult res;
+    // FLOE_FLOAT_HOLD=d: a diagnostic, not the test. The block is lowered
+    // at 0.05 m/s until its bottom face is d below the still water level
+    // and then held there; the water's vertical pressure force on it,
+    // averaged over the last 0.5 s, is printed against rho_w g A d_now,
+    // A the block's 39 cells of D x D sqrt(3)/2 per layer and d_now the
+    // bottom face's depth below the measured level.
+    const char  *hold_env = std::getenv("FLOE_FLOAT_HOLD");
+    const double hold     = hold_env ? std::atof(hold_env) : -1.0;
+    const double lower_speed = 0.05, bottom0 = box.lower.z() - s / 2;
+    double hold_force = 0, hold_depth = 0;
+    int    n_hold = 0;
+    auto water_force_on_block = [&]() {
+      const double hh = par.smoothing_length;
+      double fz = 0;
+      for (std::size_t i = 0; i < n_ice; ++i)
+        {
+          const Vec3  &xi = sc.p.position[i];
+          const double Vi = sc.p.mass_sph[i] / sc.sph.density(i);
+          for (std::size_t j = n_ice; j < sc.p.n_particles(); ++j)
+            {
+              if (sc.p.material_id[j] != particles::water_material)
+                continue;
+              const Vec3   r = xi - sc.p.position[j];
+              const double d = r.norm();
+              if (d >= 2 * hh || d == 0)
+                continue;
+              const double Vj = sc.p.mass_sph[j] / sc.sph.density(j);
+              fz -= Vi * Vj * (sc.sph.pressure(i) + sc.sph.pressure(j)) *
+                    particles::CubicSplineKernel::derivative(d, hh) / d * r.z();
+            }
+        }
+      return fz;
+    };
     while (sc.time < t_end)
       {
         sc.water_step();
+        if (hold >= 0)
+          {
+            const double travel = std::min(lower_speed * sc.time, bottom0 - (H - hold));
+            const double vz     = lower_speed * sc.time < bottom0 - (H - hold) ? -lower_speed : 0.0;
+            for (std::size_t i = 0; i < n_ice; ++i)
+              {
+                sc.p.position[i].z() = z0[i] - travel;
+                sc.p.velocity[i]     = Vec3(0, 0, vz);
+                sc.p.angular_velocity[i].setZero();
+              }
+            if (sc.time > t_end - 0.5 && sc.time >= next_sample)
+              {
+                hold_force += water_force_on_block();
+                hold_depth += water_level() - (bottom0 - travel);
+                ++n_hold;
+              }
+          }
         if (sc.time > t_end - 0.5)
           res.max_ice_speed = std::max(res.max_ice_speed, test::max_speed(sc.p, 0));
         if (sc.time >= next_sample)
@@ -146,6 +197,15 @@ namespace
             ++n_samples;
             next_sample += 0.02;
           }
+      }
+    if (n_hold > 0)
+      {
+        const double A = 39 * D * D * std::sqrt(3.0) / 2.0, depth = hold_depth / n_hold;
+        std::printf("HOLD target %.4f m: bottom face %.4f m below the level; water force %.3f N "
+                    "against rho_w g A d %.3f N (ratio %.4f; offset %.2f mm)\n",
+                    hold, depth, hold_force / n_hold, rho_w * g * A * depth,
+                    hold_force / n_hold / (rho_w * g * A * depth),
+                    1e3 * (hold_force / n_hold / (rho_w * g * A) - depth));
       }
     if (std::getenv("FLOE_FLOAT_DIAG"))
       {

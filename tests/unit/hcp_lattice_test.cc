@@ -122,6 +122,42 @@ namespace
       }
   }
 
+  // HcpBox::row_axis picks the in-layer axis of the close-packed rows:
+  // every in-layer bond is then along that axis or at +-60 degrees to it,
+  // so exactly one of x and y carries bonds (the other only +-30 degree
+  // components), and interior particles keep their 12 bonds.
+  TEST(Hcp, RowAxisTurnsTheLayers)
+  {
+    for (int row : {0, 1})
+      {
+        HcpBox box;
+        box.upper    = Vec3(0.16, 0.16, 0.1);
+        box.diameter = 0.02;
+        box.row_axis = row;
+        const Lattice l = build(box);
+        const int across = 1 - row;
+        std::size_t along_row = 0, along_across = 0;
+        for (std::size_t b = 0; b < l.bonds.n_bonds(); ++b)
+          {
+            const Vec3 d = (l.p.position[l.bonds.second(b)] - l.p.position[l.bonds.first(b)]) / box.diameter;
+            if (std::abs(d.z()) > 1e-9)
+              continue;
+            along_row += std::abs(std::abs(d[row]) - 1.0) < 1e-9;
+            along_across += std::abs(d[across]) > 1.0 - 1e-9;
+            // in the layer: along the row or at 60 degrees to it
+            EXPECT_TRUE(std::abs(std::abs(d[row]) - 1.0) < 1e-9 || std::abs(std::abs(d[row]) - 0.5) < 1e-9);
+          }
+        EXPECT_GT(along_row, 100u) << "row axis " << row;
+        EXPECT_EQ(along_across, 0u) << "row axis " << row;
+        for (std::size_t i = 0; i < l.p.n_particles(); ++i)
+          if (interior(l, l.p.position[i], 1.5 * box.diameter))
+            EXPECT_EQ(l.count[i], 12);
+      }
+    HcpBox bad;
+    bad.row_axis = bad.stacking_axis;
+    EXPECT_THROW(particles::hcp_positions(bad), std::invalid_argument);
+  }
+
   TEST(Hcp, InteriorDensityIsCloseAPacking)
   {
     // HCP fills pi/(3 sqrt 2) = 74.05% of space: sqrt(2)/D^3 spheres per

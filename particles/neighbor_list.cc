@@ -31,14 +31,55 @@ namespace floe::particles
       }
     const double cell = 2.0 * r_max + skin_;
     int          dims[3];
-    for (int d = 0; d < 3; ++d)
-      dims[d] = std::max(1, int(std::floor((hi[d] - lo[d]) / cell)) + 1);
-    const std::size_t n_cells = std::size_t(dims[0]) * dims[1] * dims[2];
-    if (n_cells > 64 * n + 1024)
-      throw std::runtime_error(
-        "neighbour search: particles are spread over " +
-        std::to_string(n_cells) +
-        " cells; a particle has probably been ejected far from the rest");
+    auto grid_cells = [&]() {
+      for (int d = 0; d < 3; ++d)
+        dims[d] = std::max(1, int(std::min(std::floor((hi[d] - lo[d]) / cell), 1e6)) + 1);
+      return std::size_t(dims[0]) * dims[1] * dims[2];
+    };
+    std::size_t       n_cells   = grid_cells();
+    const std::size_t max_cells = 64 * n + 1024;
+    n_clamped_ = 0;
+    if (n_cells > max_cells)
+      {
+        // A few particles far from the rest (a fragment thrown clear of a
+        // breaking floe and drifting away) would make the grid of the whole
+        // bounding box huge. The grid then covers the bulk only: per axis
+        // the 0.1 to 99.9 percentile of the coordinates widened by one cell
+        // (and at most max_cells cells in all), and every particle outside
+        // it is put in the nearest boundary cell. Clamping a coordinate
+        // into a range never lengthens the distance between two particles
+        // along it, so every pair within reach still shares or neighbours a
+        // cell: the list stays exact, only the outliers' rows cost more.
+        std::vector<double> coordinate(n);
+        const std::size_t   k_lo = n / 1000, k_hi = n - 1 - n / 1000;
+        for (int d = 0; d < 3; ++d)
+          {
+            for (std::size_t i = 0; i < n; ++i)
+              coordinate[i] = p.position[i][d];
+            std::nth_element(coordinate.begin(), coordinate.begin() + k_lo, coordinate.end());
+            const double q_lo = coordinate[k_lo];
+            std::nth_element(coordinate.begin(), coordinate.begin() + k_hi, coordinate.end());
+            lo[d] = std::max(lo[d], q_lo - cell);
+            hi[d] = std::min(hi[d], coordinate[k_hi] + cell);
+          }
+        n_cells = grid_cells();
+        if (n_cells > max_cells)
+          {
+            // Still too many (the bulk itself is spread out): shorten every
+            // axis by the same factor.
+            const double shrink = std::cbrt(double(max_cells) / double(n_cells));
+            for (int d = 0; d < 3; ++d)
+              dims[d] = std::max(1, int(dims[d] * shrink));
+            n_cells = std::size_t(dims[0]) * dims[1] * dims[2];
+          }
+        for (std::size_t i = 0; i < n; ++i)
+          for (int d = 0; d < 3; ++d)
+            if (p.position[i][d] < lo[d] || p.position[i][d] >= lo[d] + dims[d] * cell)
+              {
+                ++n_clamped_;
+                break;
+              }
+      }
 
     // Counting sort of particles into cells.
     particle_cell_.resize(n);
@@ -47,8 +88,8 @@ namespace floe::particles
       {
         int c[3];
         for (int d = 0; d < 3; ++d)
-          c[d] = std::min(dims[d] - 1,
-                          int((p.position[i][d] - lo[d]) / cell));
+          c[d] = int(std::clamp(std::floor((p.position[i][d] - lo[d]) / cell), 0.0,
+                                double(dims[d] - 1)));
         particle_cell_[i] = (std::uint32_t(c[2]) * dims[1] + c[1]) * dims[0] + c[0];
         ++cell_start_[particle_cell_[i] + 1];
       }

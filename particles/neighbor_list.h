@@ -36,6 +36,10 @@ namespace floe::particles
 
     std::size_t n_pairs() const { return neighbor_.size(); }
     std::size_t n_builds() const { return n_builds_; }
+    /// Particles that the last build found far from the rest and put in
+    /// the boundary cells of a grid around the bulk (0 when the grid
+    /// covers every particle).
+    std::size_t n_clamped() const { return n_clamped_; }
     /// Row i holds the neighbours j > i of particle i in [row_begin(i), row_begin(i+1)).
     std::uint32_t row_begin(std::size_t i) const { return row_start_[i]; }
     std::uint32_t neighbor(std::size_t k) const { return neighbor_[k]; }
@@ -54,6 +58,7 @@ namespace floe::particles
     std::vector<Vec3>          position_at_build_;
     double                     drift_bound_ = 0.0;
     std::size_t                n_builds_    = 0;
+    std::size_t                n_clamped_   = 0;
 
     // Cell grid (reused between builds; resized only when the box grows).
     std::vector<std::uint32_t> cell_start_, cell_particle_, particle_cell_;

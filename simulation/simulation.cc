@@ -390,6 +390,15 @@ namespace floe::simulation
   {
     neighbors_.build(particles_);
     contacts_.rebuild(neighbors_, bonds_, particles_.n_particles());
+    // Say once that fragments have drifted far from the ice (the run goes
+    // on: the search clamps them into a grid around the bulk).
+    if (neighbors_.n_clamped() > 0 && !reported_far_particles_)
+      {
+        info_ << "  note: at t = " << time_ << " s, " << neighbors_.n_clamped()
+              << " particle(s) lie far from the rest of the ice (fragments thrown clear); "
+                 "the neighbour search keeps them in its grid's boundary cells\n";
+        reported_far_particles_ = true;
+      }
   }
 
   void Simulation::step()

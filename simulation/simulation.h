@@ -148,6 +148,7 @@ namespace floe::simulation
 
     CaseParameters              par_;
     std::ostream               &info_;
+    bool reported_far_particles_ = false; ///< the far-fragment note is printed once
     particles::ParticleStorage  particles_;
     particles::BondList         bonds_;
     particles::NeighborList     neighbors_;

@@ -108,6 +108,43 @@ namespace
     EXPECT_EQ(listed(nl, p.n_particles()), brute_force(p, 0.05 * r0));
   }
 
+  // A few particles far from the rest (a fragment thrown clear of a
+  // breaking floe, drifting tens of metres off): the grid of the whole
+  // bounding box would need billions of cells. The grid then covers the
+  // bulk and the outliers are clamped into its boundary cells, which must
+  // keep the list exact, the outliers' own pairs included. Also two equal
+  // clusters 1e5 cell sizes apart (no bulk to trim to: the grid is
+  // coarsened instead).
+  TEST(NeighborList, EqualsBruteForceWithParticlesFarFromTheRest)
+  {
+    const double r0 = 0.01, skin = 0.2 * r0;
+    ParticleStorage p = random_set(2000, r0, 0.3, 11);
+    const std::size_t bulk = p.n_particles();
+    p.add(Vec3(400.0, -3.0, 0.1), r0, 1.0);        // an outlier with a partner
+    p.add(Vec3(400.0 + 1.5 * r0, -3.0, 0.1), r0, 1.0);
+    p.add(Vec3(-2.0e3, 7.0e2, 1.0e4), r0, 1.0);     // alone, far along every axis
+    p.add(Vec3(0.05, 1.0e12, 0.05), r0, 1.0);       // absurdly far
+    NeighborList nl(skin);
+    nl.build(p);
+    const Pairs expected = brute_force(p, skin);
+    EXPECT_EQ(listed(nl, p.n_particles()), expected);
+    EXPECT_TRUE(expected.count({std::uint32_t(bulk), std::uint32_t(bulk + 1)})) << "the outliers' pair";
+    EXPECT_EQ(nl.n_clamped(), 4u);
+
+    ParticleStorage two = random_set(500, r0, 0.3, 12);
+    const ParticleStorage q = random_set(500, r0, 0.3, 13);
+    for (std::size_t i = 0; i < q.n_particles(); ++i)
+      two.add(q.position[i] + Vec3(1e5 * (2 * r0 + skin), 0, 0), q.radius[i], 1.0);
+    NeighborList n2(skin);
+    n2.build(two);
+    EXPECT_EQ(listed(n2, two.n_particles()), brute_force(two, skin));
+
+    // A compact set is never clamped.
+    NeighborList n3(skin);
+    n3.build(q);
+    EXPECT_EQ(n3.n_clamped(), 0u);
+  }
+
   // Particles exactly on cell faces, edges and corners (issue "Hard cases
   // stay numerically stable": particles on cell boundaries at start): a
   // cubic lattice at half the cell size 2 r + skin, starting at the box's

@@ -137,33 +137,38 @@ namespace
     // at 0.05 m/s until its bottom face is d below the still water level
     // and then held there; the water's vertical pressure force on it,
     // averaged over the last 0.5 s, is printed against rho_w g A d_now,
-    // A the block's 39 cells of D x D sqrt(3)/2 per layer and d_now the
-    // bottom face's depth below the measured level.
+    // A the lowest layer's cells of D x D sqrt(3)/2 each (39 for the 6-wide
+    // block) and d_now the bottom face's depth below the measured level.
     const char  *hold_env = std::getenv("FLOE_FLOAT_HOLD");
     const double hold     = hold_env ? std::atof(hold_env) : -1.0;
     const double lower_speed = 0.05, bottom0 = box.lower.z() - s / 2;
     double hold_force = 0, hold_depth = 0;
     int    n_hold = 0;
-    auto water_force_on_block = [&]() {
+    // The water's vertical pressure force on DS part i (its SPH pairs with
+    // the water particles), shared by FLOE_FLOAT_HOLD and FLOE_FLOAT_DIAG.
+    auto water_force_on = [&](std::size_t i) {
       const double hh = par.smoothing_length;
+      const Vec3  &xi = sc.p.position[i];
+      const double Vi = sc.p.mass_sph[i] / sc.sph.density(i);
+      double       fz = 0;
+      for (std::size_t j = n_ice; j < sc.p.n_particles(); ++j)
+        {
+          if (sc.p.material_id[j] != particles::water_material)
+            continue;
+          const Vec3   r = xi - sc.p.position[j];
+          const double d = r.norm();
+          if (d >= 2 * hh || d == 0)
+            continue;
+          const double Vj = sc.p.mass_sph[j] / sc.sph.density(j);
+          fz -= Vi * Vj * (sc.sph.pressure(i) + sc.sph.pressure(j)) *
+                particles::CubicSplineKernel::derivative(d, hh) / d * r.z();
+        }
+      return fz;
+    };
+    auto water_force_on_block = [&]() {
       double fz = 0;
       for (std::size_t i = 0; i < n_ice; ++i)
-        {
-          const Vec3  &xi = sc.p.position[i];
-          const double Vi = sc.p.mass_sph[i] / sc.sph.density(i);
-          for (std::size_t j = n_ice; j < sc.p.n_particles(); ++j)
-            {
-              if (sc.p.material_id[j] != particles::water_material)
-                continue;
-              const Vec3   r = xi - sc.p.position[j];
-              const double d = r.norm();
-              if (d >= 2 * hh || d == 0)
-                continue;
-              const double Vj = sc.p.mass_sph[j] / sc.sph.density(j);
-              fz -= Vi * Vj * (sc.sph.pressure(i) + sc.sph.pressure(j)) *
-                    particles::CubicSplineKernel::derivative(d, hh) / d * r.z();
-            }
-        }
+        fz += water_force_on(i);
       return fz;
     };
     while (sc.time < t_end)
@@ -200,7 +205,11 @@ namespace
       }
     if (n_hold > 0)
       {
-        const double A = 39 * D * D * std::sqrt(3.0) / 2.0, depth = hold_depth / n_hold;
+        // The block's footprint: its lowest layer's lattice cells.
+        std::size_t n_bottom = 0;
+        for (std::size_t i = 0; i < n_ice; ++i)
+          n_bottom += z0[i] < box.lower.z() + 0.5 * s;
+        const double A = n_bottom * D * D * std::sqrt(3.0) / 2.0, depth = hold_depth / n_hold;
         std::printf("HOLD target %.4f m: bottom face %.4f m below the level; water force %.3f N "
                     "against rho_w g A d %.3f N (ratio %.4f; offset %.2f mm)\n",
                     hold, depth, hold_force / n_hold, rho_w * g * A * depth,
@@ -211,7 +220,6 @@ namespace
       {
         // Vertical pressure force of the water on the DS parts, by layer
         // and by whether the DS part is on the block's side (an outer row).
-        const double hh = par.smoothing_length;
         double zmin = 1e9, xmin = 1e9, xmax = -1e9, ymin = 1e9, ymax = -1e9;
         for (std::size_t i = 0; i < n_ice; ++i)
           {
@@ -226,20 +234,7 @@ namespace
             const int layer = std::min(7, int(std::lround((xi.z() - zmin) / s)));
             const bool side = xi.x() < xmin + 0.4 * D || xi.x() > xmax - 0.4 * D ||
                               xi.y() < ymin + 0.4 * D || xi.y() > ymax - 0.4 * D;
-            const double Vi = sc.p.mass_sph[i] / sc.sph.density(i);
-            for (std::size_t j = n_ice; j < sc.p.n_particles(); ++j)
-              {
-                if (sc.p.material_id[j] != particles::water_material)
-                  continue;
-                const Vec3 r = xi - sc.p.position[j];
-                const double d = r.norm();
-                if (d >= 2 * hh || d == 0)
-                  continue;
-                const double Vj = sc.p.mass_sph[j] / sc.sph.density(j);
-                const double fz = -Vi * Vj * (sc.sph.pressure(i) + sc.sph.pressure(j)) *
-                                  particles::CubicSplineKernel::derivative(d, hh) / d * r.z();
-                by_layer[layer][side ? 1 : 0] += fz;
-              }
+            by_layer[layer][side ? 1 : 0] += water_force_on(i);
           }
         double weight = 0;
         for (std::size_t i = 0; i < n_ice; ++i)

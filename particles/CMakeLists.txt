@@ -9,7 +9,8 @@ add_library(floe_particles
   sph.cc
   water_tank.cc
   hydrostatic_water.cc
-  velocity_band.cc)
+  velocity_band.cc
+  plate_added_mass.cc)
 target_include_directories(floe_particles PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(floe_particles PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_options(floe_particles PRIVATE ${FLOE_FAST_FLAGS} -Wall -Wextra)

@@ -315,6 +315,17 @@ namespace floe::simulation
                       "Hydrostatic model: C_d (-), force -1/2 rho_w C_d A_sub |v-u|(v-u).");
     prm.declare_entry("Added mass coefficient", "0", Double(0),
                       "Hydrostatic model: C_a (-), added mass C_a rho_w V_sub (0.5: sphere).");
+    prm.declare_entry("Plate added mass", "false", Bool(),
+                      "Hydrostatic model: the inertia of the deep water under a floating "
+                      "sheet (linear potential flow, rigid lid): the vertical motion of "
+                      "the sheet's columns, on a grid of square cells, sets the water in "
+                      "motion with the added mass rho_w/k per unit area of a deflection of "
+                      "wavenumber k (particles/plate_added_mass.h). Vertical only; not "
+                      "with Added mass coefficient > 0.");
+    prm.declare_entry("Added mass cell size", "0", Double(0),
+                      "Plate added mass: side s of the grid's square cells (m); 0: four "
+                      "particle diameters. Deflections shorter than two cells get no "
+                      "added mass.");
     prm.declare_entry("Particle spacing", "0", Double(0),
                       "SPH water: lattice spacing dx (m), mass rho_w dx^3; 0: the "
                       "particle diameter.");
@@ -554,6 +565,8 @@ namespace floe::simulation
     c.water.linear_drag      = prm.get_double("Linear drag");
     c.water.drag_coefficient = prm.get_double("Drag coefficient");
     c.water.added_mass       = prm.get_double("Added mass coefficient");
+    c.plate_added_mass       = prm.get_bool("Plate added mass");
+    c.added_mass_cell        = prm.get_double("Added mass cell size");
     c.water_spacing = prm.get_double("Particle spacing");
     c.water_lower   = read_vector(prm, "Block lower");
     c.water_upper   = read_vector(prm, "Block upper");
@@ -710,6 +723,15 @@ namespace floe::simulation
     if (c.has("hydrostatic water"))
       require(c.has("gravity"), c, "Scene/Effects",
               "buoyancy needs gravity: add 'gravity' to Effects");
+    if (c.plate_added_mass)
+      {
+        require(c.has("hydrostatic water") && !c.is_lab() && c.ice, c, "Water/Plate added mass",
+                "the plate added mass is the hydrostatic water's: it needs Test = none, an "
+                "ice block and the 'hydrostatic water' effect");
+        require(c.water.added_mass == 0.0, c, "Water/Added mass coefficient",
+                "must be 0 with Plate added mass = true (the plate added mass already "
+                "carries the water's vertical inertia)");
+      }
     require(c.wall_stiffness_factor > 0, c, "Walls/Stiffness factor", "must be positive");
     {
       // The wall-water oscillation omega = sqrt(f_w) c/dx against the CFL

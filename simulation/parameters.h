@@ -78,6 +78,10 @@ namespace floe::simulation
     // Water (effects "hydrostatic water" and "sph water")
     particles::HydrostaticWaterParameters water;
     double water_spacing = 0.0;          ///< SPH water dx (m); 0: the particle diameter
+    /// Hydrostatic water: the deep water's inertia under the sheet
+    /// (particles/plate_added_mass.h) on cells of this size (0: 4 D).
+    bool   plate_added_mass = false;
+    double added_mass_cell  = 0.0;
     std::array<double, 3> water_lower{{0, 0, 0}}, water_upper{{0, 0, 0}};
     std::array<double, 3> tank_lower{{0, 0, 0}}, tank_upper{{0, 0, 0}};
     int tank_layers = 3;

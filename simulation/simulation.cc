@@ -164,6 +164,8 @@ namespace floe::simulation
   {
     if (par_.has("hydrostatic water"))
       hydrostatic_ = std::make_unique<particles::HydrostaticWater>(par_.water);
+    if (par_.plate_added_mass && n_ice_ > 0)
+      build_plate_added_mass();
     sph_on_ = par_.has_sph();
     if (!sph_on_)
       return;
@@ -208,6 +210,44 @@ namespace floe::simulation
     report_.n_water    = sph_.n_of(particles::SphKind::water);
     report_.n_boundary = sph_.n_of(particles::SphKind::boundary);
     report_.smoothing_length = sp.smoothing_length;
+  }
+
+  void Simulation::build_plate_added_mass()
+  {
+    // The grid covers the ice's plan with room for its drift over the run
+    // (driver speed x End time) and 1 m for its lateral spread, on every side.
+    particles::PlateAddedMassParameters a;
+    a.density   = par_.water.density;
+    a.level     = par_.water.level;
+    a.cell_size = par_.added_mass_cell > 0 ? par_.added_mass_cell : 4.0 * par_.diameter;
+    // The plan area per particle of an HCP stack: (sqrt 3/2) D^2 per sphere
+    // of a layer, shared by the layers (counted as the distinct heights).
+    std::vector<double> heights;
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (std::size_t i = 0; i < n_ice_; ++i)
+      {
+        const Vec3 &x = particles_.position[i];
+        x0 = std::min(x0, x.x()), x1 = std::max(x1, x.x());
+        y0 = std::min(y0, x.y()), y1 = std::max(y1, x.y());
+        heights.push_back(x.z());
+      }
+    std::sort(heights.begin(), heights.end());
+    std::size_t layers = 1;
+    for (std::size_t k = 1; k < heights.size(); ++k)
+      layers += heights[k] - heights[k - 1] > 0.25 * par_.diameter;
+    a.footprint = 0.5 * std::sqrt(3.0) * par_.diameter * par_.diameter / double(layers);
+    const Vec3 v(par_.pusher_velocity[0], par_.pusher_velocity[1], par_.pusher_velocity[2]);
+    const double pad = 1.0 + v.norm() * par_.end_time + a.cell_size;
+    a.x_lower = x0 - pad, a.x_upper = x1 + pad, a.y_lower = y0 - pad, a.y_upper = y1 + pad;
+    try
+      {
+        plate_ = std::make_unique<particles::PlateAddedMass>(a);
+      }
+    catch (const std::invalid_argument &e)
+      {
+        throw InputError(par_.file, "Water/Added mass cell size", e.what());
+      }
+    plate_layers_ = layers;
   }
 
   void Simulation::build_structure()
@@ -364,6 +404,14 @@ namespace floe::simulation
     if (hydrostatic_)
       o << "\n  hydrostatic water: level " << par_.water.level << " m, rho_w "
         << par_.water.density << " kg/m^3";
+    if (plate_)
+      {
+        const auto &a = plate_->parameters();
+        o << "\n  plate added mass: " << plate_->n_cells() << " cells of " << a.cell_size
+          << " m over x " << a.x_lower << " .. " << a.x_upper << ", y " << a.y_lower << " .. "
+          << a.y_upper << " m; plan area per particle " << a.footprint << " m^2 ("
+          << plate_layers_ << " layers)";
+      }
     if (structure_)
       {
         const auto model = structure_->model();
@@ -465,6 +513,13 @@ namespace floe::simulation
         hydrostatic_->compute(particles_, gravity_);
         water_drag_ -= hydrostatic_->drag_power() * dt_;
       }
+    if (plate_)
+      {
+        // After every vertical force: the columns' accelerations are solved
+        // with the water's inertia from the whole force on them.
+        dealii::TimerOutput::Scope s(timers, "added mass");
+        plate_->compute(particles_, gravity_, n_ice_);
+      }
     if (band_.n_particles() > 0)
       band_.constrain(particles_, driver_velocity(), dt_); // after every force
     {
@@ -479,6 +534,8 @@ namespace floe::simulation
       double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)
       last_step_max_ = particles::advance_symplectic_euler(particles_, gravity_, dt_, &viscous);
       dissipated_ += viscous;
+      if (plate_)
+        plate_->finish_step(particles_, dt_);
       if (pusher_ != npos_wall && par_.pusher_ramp_time > 0.0)
         walls_[pusher_].velocity = driver_velocity();
       walls_.advance(dt_);
@@ -521,6 +578,8 @@ namespace floe::simulation
           e.buoyancy += hydrostatic_->potential(particles_.radius[i], x.z(), gravity_.norm());
       }
     e.water_drag = water_drag_;
+    if (plate_)
+      e.water_inertia = plate_->energy_taken();
     if (sph_on_)
       e.sph_internal = sph_.internal_energy(particles_);
     e.bond    = bonds_.total_strain_energy();
@@ -598,6 +657,8 @@ namespace floe::simulation
         row.push_back(v_water);
         if (hydrostatic_)
           row.insert(row.end(), {e.buoyancy, e.water_drag});
+        if (plate_)
+          row.insert(row.end(), {e.water_inertia, plate_->total_force()});
         if (sph_on_)
           row.push_back(e.sph_internal);
       }
@@ -756,6 +817,11 @@ namespace floe::simulation
           {
             columns.insert(columns.end(), {"buoyancy_energy", "water_drag_energy"});
             units.insert(units.end(), {"J", "J"});
+          }
+        if (plate_)
+          {
+            columns.insert(columns.end(), {"water_inertia_energy", "added_mass_force"});
+            units.insert(units.end(), {"J", "N"});
           }
         if (sph_on_)
           {

@@ -10,6 +10,7 @@
 #include "particles/critical_time_step.h"
 #include "particles/des_contact_law.h"
 #include "particles/hydrostatic_water.h"
+#include "particles/plate_added_mass.h"
 #include "particles/neighbor_list.h"
 #include "particles/pair_contacts.h"
 #include "particles/particle_storage.h"
@@ -43,6 +44,9 @@ namespace floe::simulation
     /// Hydrostatic water: buoyancy potential, and the energy the drag took
     /// (particles/hydrostatic_water.h).
     double buoyancy = 0, water_drag = 0;
+    /// Plate added mass: the energy the water's inertia has taken from the
+    /// ice (its kinetic energy; particles/plate_added_mass.h).
+    double water_inertia = 0;
     /// SPH: the nodes' compression energy sum m e(rho) (particles/sph.h);
     /// the artificial viscosity's and stress's work is in `dissipated`.
     double sph_internal = 0;
@@ -56,8 +60,8 @@ namespace floe::simulation
     /// an exact integrator; the stability suite bounds it.
     double imbalance(double initial) const
     {
-      return total() + dissipated + released_by_breaks + water_drag + structure_damped - initial -
-             wall_work;
+      return total() + dissipated + released_by_breaks + water_drag + water_inertia +
+             structure_damped - initial - wall_work;
     }
   };
 
@@ -126,6 +130,7 @@ namespace floe::simulation
     void build_scene();
     void build_free_scene();
     void build_water();
+    void build_plate_added_mass();
     void build_structure();
     void add_driver(std::size_t first);
     particles::Vec3 driver_velocity() const; ///< Loading/Pusher velocity, ramped, at mid-step
@@ -160,6 +165,8 @@ namespace floe::simulation
     particles::Vec3             gravity_ = particles::Vec3::Zero();
     particles::Sph              sph_;
     std::unique_ptr<particles::HydrostaticWater> hydrostatic_;
+    std::unique_ptr<particles::PlateAddedMass>   plate_; ///< Water/Plate added mass
+    std::size_t plate_layers_ = 0; ///< the HCP layers the footprint shares
     // Structure (effect "structure") and one coupling per contact group.
     std::unique_ptr<structure::Structure>                 structure_;
     std::vector<std::unique_ptr<contact::SurfaceCoupling>> couplings_;

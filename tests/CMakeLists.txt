@@ -114,6 +114,7 @@ target_link_libraries(floe_stability_drop_tests floe_simulation floe_analysis)
 # Water (issue 4): SPH kernels/EOS, hydrostatic model, SPH water scenes.
 floe_particle_test(floe_sph_tests unit unit/sph_test.cc)
 floe_particle_test(floe_hydrostatic_water_tests unit unit/hydrostatic_water_test.cc)
+floe_particle_test(floe_plate_added_mass_tests unit unit/plate_added_mass_test.cc)
 # The water scenes at a coarse resolution (integration) and at twice it
 # (slow): one source each, FLOE_SLOW picks the resolution's tests.
 floe_particle_test(floe_water_column_tests integration integration/water_column_test.cc)

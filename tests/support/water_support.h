@@ -5,6 +5,7 @@
 #pragma once
 
 #include "particles/hydrostatic_water.h"
+#include "particles/plate_added_mass.h"
 #include "particles/sph.h"
 #include "particles/water_tank.h"
 #include "test_support.h"
@@ -23,6 +24,7 @@ namespace floe::test
     contact::WaterWallLaw water_wall_law;
     double wall_energy = 0.0; ///< penalty energy of the walls on the water (J)
     std::unique_ptr<particles::HydrostaticWater> hydrostatic;
+    std::unique_ptr<particles::PlateAddedMass>   plate; ///< after the hydrostatic forces
 
     void water_step()
     {
@@ -59,8 +61,12 @@ namespace floe::test
         dissipated += sph.artificial_work_old_half();
       if (hydrostatic)
         hydrostatic->compute(p, gravity);
+      if (plate)
+        plate->compute(p, gravity, p.n_particles());
       double viscous = 0.0; // the dashpots' new-velocity half (ContactResult)
       last_step_max = particles::advance_symplectic_euler(p, gravity, dt, &viscous);
+      if (plate)
+        plate->finish_step(p, dt);
       dissipated += viscous;
       if (use_walls)
         walls.advance(dt);

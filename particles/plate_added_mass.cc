@@ -1,0 +1,310 @@
+#include "particles/plate_added_mass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace floe::particles
+{
+  namespace
+  {
+    /// int int 1/|x - x'| dA dA' over the unit square: (4/3)(1 - sqrt 2 +
+    /// 3 ln(1 + sqrt 2)); a square of side L has L^3 times this.
+    constexpr double unit_square_self = 2.9732095982473780;
+    /// Neighbours within this many cells get the quadrature, not 1/R.
+    constexpr int near_cells = 3;
+    constexpr int sub_cells  = 16;
+    constexpr double relative_tolerance = 1e-10;
+    constexpr int    refactor_after     = 8; ///< CG iterations that ask for a new factor
+
+    /// Mean of 1/|x - x'| between the unit cells [0,1]^2 and (di, dj) +
+    /// [0,1]^2, by midpoint quadrature on sub_cells^2 sub-squares with each
+    /// sub-square's own integral for the coincident pairs.
+    double unit_cell_mean_inverse_distance(int di, int dj)
+    {
+      const double h = 1.0 / sub_cells;
+      double sum = 0.0;
+      for (int a = 0; a < sub_cells; ++a)
+        for (int b = 0; b < sub_cells; ++b)
+          for (int c = 0; c < sub_cells; ++c)
+            for (int d = 0; d < sub_cells; ++d)
+              {
+                const double dx = di + (c - a) * h, dy = dj + (d - b) * h;
+                const double r2 = dx * dx + dy * dy;
+                sum += r2 > 0.0 ? h * h * h * h / std::sqrt(r2) : unit_square_self * h * h * h;
+              }
+      return sum;
+    }
+  } // namespace
+
+  PlateAddedMass::PlateAddedMass(const PlateAddedMassParameters &par) : par_(par)
+  {
+    const double s = par_.cell_size;
+    if (!(s > 0.0) || !(par_.footprint > 0.0) || !(par_.density > 0.0))
+      throw std::invalid_argument("plate added mass: the cell size, the footprint per particle "
+                                  "and the water density must be positive");
+    nx_ = std::size_t(std::max(1.0, std::ceil((par_.x_upper - par_.x_lower) / s)));
+    ny_ = std::size_t(std::max(1.0, std::ceil((par_.y_upper - par_.y_lower) / s)));
+    if (nx_ * ny_ > 40000)
+      throw std::invalid_argument("plate added mass: a grid of " + std::to_string(nx_) + " x " +
+                                  std::to_string(ny_) + " cells of " + std::to_string(s) +
+                                  " m is too fine; give Water/Added mass cell size a larger value");
+    inverse_distance_.assign(nx_ * ny_, 0.0);
+    for (std::size_t j = 0; j < ny_; ++j)
+      for (std::size_t i = 0; i < nx_; ++i)
+        {
+          const bool near = int(i) <= near_cells && int(j) <= near_cells;
+          const double unit = near ? unit_cell_mean_inverse_distance(int(i), int(j))
+                                   : 1.0 / std::hypot(double(i), double(j));
+          inverse_distance_[i + nx_ * j] = unit / s;
+        }
+    slot_.assign(nx_ * ny_, npos);
+    column_mass_.assign(nx_ * ny_, 0.0);
+    column_force_.assign(nx_ * ny_, 0.0);
+    coverage_.assign(nx_ * ny_, 0.0);
+    column_momentum_.assign(nx_ * ny_, 0.0);
+  }
+
+  std::size_t PlateAddedMass::cell_of(double x, double y) const
+  {
+    const double fx = (x - par_.x_lower) / par_.cell_size, fy = (y - par_.y_lower) / par_.cell_size;
+    if (!(fx >= 0.0) || !(fy >= 0.0) || fx >= double(nx_) || fy >= double(ny_))
+      return n_cells();
+    return std::size_t(fx) + nx_ * std::size_t(fy);
+  }
+
+  double PlateAddedMass::mean_inverse_distance(std::size_t c, std::size_t d) const
+  {
+    const std::size_t ic = c % nx_, jc = c / nx_, id = d % nx_, jd = d / nx_;
+    const std::size_t di = ic > id ? ic - id : id - ic, dj = jc > jd ? jc - jd : jd - jc;
+    return inverse_distance_[di + nx_ * dj];
+  }
+
+  std::vector<double> PlateAddedMass::water_force(const std::vector<std::size_t> &cells,
+                                                  const std::vector<double> &area,
+                                                  const std::vector<double> &acceleration) const
+  {
+    const double k = par_.density / (2.0 * M_PI);
+    std::vector<double> w(cells.size(), 0.0);
+    for (std::size_t a = 0; a < cells.size(); ++a)
+      {
+        double sum = unit_square_self * std::pow(area[a], 1.5) * acceleration[a];
+        for (std::size_t b = 0; b < cells.size(); ++b)
+          if (b != a)
+            sum += area[a] * area[b] * mean_inverse_distance(cells[a], cells[b]) * acceleration[b];
+        w[a] = -k * sum;
+      }
+    return w;
+  }
+
+  void PlateAddedMass::apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y) const
+  {
+    // y = (diag(m) + M_a) x over the active cells.
+    const double k = par_.density / (2.0 * M_PI);
+    const long   n = long(active_.size());
+#pragma omp parallel for schedule(static)
+    for (long a = 0; a < n; ++a)
+      {
+        const std::size_t ca = active_[std::size_t(a)];
+        double sum = 0.0;
+        for (long b = 0; b < n; ++b)
+          if (b != a)
+            sum += area_[std::size_t(b)] * mean_inverse_distance(ca, active_[std::size_t(b)]) * x[b];
+        const double A = area_[std::size_t(a)];
+        y[a] = mass_[a] * x[a] + k * (A * sum + unit_square_self * A * std::sqrt(A) * x[a]);
+      }
+  }
+
+  void PlateAddedMass::refactor()
+  {
+    const double      k = par_.density / (2.0 * M_PI);
+    const std::size_t n = active_.size();
+    Eigen::MatrixXd K(n, n);
+    for (std::size_t a = 0; a < n; ++a)
+      for (std::size_t b = 0; b < n; ++b)
+        {
+          const double A = area_[a];
+          K(long(a), long(b)) = a == b ? mass_[long(a)] + k * unit_square_self * A * std::sqrt(A)
+                                       : k * A * area_[b] * mean_inverse_distance(active_[a], active_[b]);
+        }
+    factor_.compute(K);
+    factored_active_ = active_;
+    ++n_factorizations_;
+  }
+
+  void PlateAddedMass::solve()
+  {
+    // Conjugate gradients on (diag(m) + M_a) a = F, preconditioned by the
+    // last Cholesky factor (exact when it was just computed).
+    const long n = long(active_.size());
+    if (factored_active_ != active_ || factor_.info() != Eigen::Success)
+      {
+        refactor();
+        acceleration_ = factor_.solve(rhs_);
+      }
+    else if (acceleration_.size() != n)
+      acceleration_ = factor_.solve(rhs_); // (cannot happen: a grown set is refactored)
+    r_.resize(n);
+    q_.resize(n);
+    apply_added_mass(acceleration_, q_);
+    r_.noalias() = rhs_ - q_;
+    const double target = relative_tolerance * rhs_.norm();
+    last_iterations_ = 0;
+    if (r_.norm() <= target)
+      return;
+    z_ = factor_.solve(r_);
+    d_ = z_;
+    double rz = r_.dot(z_);
+    for (int it = 1; it <= 100; ++it)
+      {
+        apply_added_mass(d_, q_);
+        const double alpha = rz / d_.dot(q_);
+        acceleration_.noalias() += alpha * d_;
+        r_.noalias() -= alpha * q_;
+        last_iterations_ = it;
+        if (r_.norm() <= target)
+          break;
+        z_ = factor_.solve(r_);
+        const double rz_new = r_.dot(z_);
+        d_ = z_ + (rz_new / rz) * d_;
+        rz = rz_new;
+      }
+    if (last_iterations_ > refactor_after)
+      factored_active_.clear(); // the factor is stale: a new one next step
+  }
+
+  template <typename Visit>
+  void PlateAddedMass::for_each_share(std::size_t i, Visit &&visit) const
+  {
+    const Share &sh = share_[i];
+    for (long dj = 0; dj < 2; ++dj)
+      for (long di = 0; di < 2; ++di)
+        {
+          const long ii = sh.i0 + di, jj = sh.j0 + dj;
+          if (ii < 0 || jj < 0 || ii >= long(nx_) || jj >= long(ny_))
+            continue;
+          const double w = (di ? sh.tx : 1.0 - sh.tx) * (dj ? sh.ty : 1.0 - sh.ty);
+          if (w > 0.0)
+            visit(std::size_t(ii) + nx_ * std::size_t(jj), w);
+        }
+  }
+
+  void PlateAddedMass::compute(ParticleStorage &p, const Vec3 &gravity, std::size_t n_ice)
+  {
+    const std::size_t n = std::min(n_ice, p.n_particles());
+    const double      s = par_.cell_size;
+    share_.resize(n);
+    std::fill(column_mass_.begin(), column_mass_.end(), 0.0);
+    std::fill(column_force_.begin(), column_force_.end(), 0.0);
+    std::fill(coverage_.begin(), coverage_.end(), 0.0);
+    std::fill(column_momentum_.begin(), column_momentum_.end(), 0.0);
+    n_outside_ = 0;
+    bool grown = false;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        Share &sh = share_[i];
+        sh.in_water = false;
+        const Vec3 &x = p.position[i];
+        if (p.radius[i] <= 0.0 || p.inv_mass[i] == 0.0 || x.z() - p.radius[i] >= par_.level)
+          continue;
+        if (cell_of(x.x(), x.y()) == n_cells())
+          {
+            ++n_outside_;
+            continue;
+          }
+        // The node's share w of the four nearest cell centres (bilinear):
+        // its mass, vertical force, momentum and footprint go to the cells
+        // in these shares, and its water force comes back in them.
+        const double fx = (x.x() - par_.x_lower) / s - 0.5, fy = (x.y() - par_.y_lower) / s - 0.5;
+        sh.i0 = long(std::floor(fx)), sh.j0 = long(std::floor(fy));
+        sh.tx = fx - double(sh.i0), sh.ty = fy - double(sh.j0);
+        sh.in_water = true;
+        const double m = p.mass(i), f = p.force[i].z() + m * gravity.z(), mv = m * p.velocity[i].z();
+        for_each_share(i, [&](std::size_t c, double w) {
+          column_mass_[c] += w * m;
+          column_force_[c] += w * f;
+          column_momentum_[c] += w * mv;
+          coverage_[c] += w * par_.footprint;
+          if (slot_[c] == npos)
+            {
+              slot_[c] = active_.size();
+              active_.push_back(c);
+              grown = true;
+            }
+        });
+      }
+    // The cells that were ever covered stay in the system (an uncovered one
+    // as a decoupled row), so that the factor is recomputed only when the
+    // set grows.
+    const long na = long(active_.size());
+    total_force_ = 0.0;
+    old_power_   = 0.0;
+    if (na == 0)
+      return;
+    const double full = s * s, decoupled = par_.density * s * s * s;
+    area_.resize(active_.size());
+    mass_.resize(na);
+    rhs_.resize(na);
+    for (long a = 0; a < na; ++a)
+      {
+        const std::size_t c = active_[std::size_t(a)];
+        const bool covered = column_mass_[c] > 0.0;
+        area_[std::size_t(a)] = covered ? std::min(full, coverage_[c]) : 0.0;
+        mass_[a] = covered ? column_mass_[c] : decoupled;
+        rhs_[a]  = covered ? column_force_[c] : 0.0;
+      }
+    if (grown)
+      factored_active_.clear();
+    solve();
+    // The water's force on each column, -(M_a a)_c = m_c a_c - F_c.
+    water_force_.resize(na);
+    for (long a = 0; a < na; ++a)
+      {
+        const std::size_t c = active_[std::size_t(a)];
+        const bool covered = column_mass_[c] > 0.0;
+        water_force_[a] = covered ? mass_[a] * acceleration_[a] - rhs_[a] : 0.0;
+        total_force_ += water_force_[a];
+        if (covered)
+          old_power_ += water_force_[a] * column_momentum_[c] / column_mass_[c];
+      }
+    // Back to the nodes in the same shares: f_i = sum_c w_ic m_i W_c / m_c.
+    // The nodes' effective inverse mass M^-1 - B^T (D^-1 - (D + M_a)^-1) B
+    // (B the shares, D = diag(m_c)) stays symmetric and positive
+    // (Cauchy-Schwarz on the shares), so the step is as stable as without
+    // the water; with shares of one cell each it is the exact solve.
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (!share_[i].in_water)
+          continue;
+        double f = 0.0;
+        for_each_share(i, [&](std::size_t c, double w) {
+          f += w * water_force_[long(slot_[c])] / column_mass_[c];
+        });
+        p.force[i].z() += p.mass(i) * f;
+      }
+  }
+
+  void PlateAddedMass::finish_step(const ParticleStorage &p, double dt)
+  {
+    // The new-velocity half: sum_c W_c v_c,new with this step's shares.
+    const long na = long(active_.size());
+    if (na == 0)
+      return;
+    std::fill(column_momentum_.begin(), column_momentum_.end(), 0.0);
+    for (std::size_t i = 0; i < share_.size(); ++i)
+      if (share_[i].in_water)
+        {
+          const double mv = p.mass(i) * p.velocity[i].z();
+          for_each_share(i, [&](std::size_t c, double w) { column_momentum_[c] += w * mv; });
+        }
+    double new_power = 0.0;
+    for (long a = 0; a < na; ++a)
+      {
+        const std::size_t c = active_[std::size_t(a)];
+        if (column_mass_[c] > 0.0)
+          new_power += water_force_[a] * column_momentum_[c] / column_mass_[c];
+      }
+    energy_taken_ -= 0.5 * dt * (old_power_ + new_power);
+  }
+} // namespace floe::particles

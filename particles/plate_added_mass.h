@@ -1,0 +1,149 @@
+// The inertia of the water under a floating ice sheet (Water/Plate added
+// mass; docs/theory.md "The water's inertia under the sheet").
+//
+// Why: the hydrostatic model gives each sphere its buoyancy and drag, but no
+// water moves, so a sheet deflects against the water's weight alone (the
+// Winkler foundation rho_w g, characteristic length L_c = (D/(rho_w g))^1/4).
+// Real level ice deflects against deep water that has to be set in motion:
+// for a deflection of wavenumber k the water's added mass is rho_w/k per unit
+// area (the flexural-gravity dispersion of a floating plate on deep water,
+// omega^2 (rho_i h + rho_w/k) = D k^4 + rho_w g). For a sheet 0.32 m thick
+// deflected over metres that is ten times the ice's own mass, and the cone
+// loads the ice to failure in a few tenths of a second, faster than the
+// sheet-and-water's heave period: the water's inertia, not its weight, then
+// sets how far from the structure the moment peaks.
+//
+// Model: linear potential flow in deep water below the surface z = z_w, the
+// sheet covering the surface as a rigid lid where it is not moving (no
+// waves radiated: the surface condition of the ice-covered sea on the
+// loading's time scale). A vertical acceleration a(x') of the surface gives
+// the dynamic pressure under it
+//   p(x) = -rho_w/(2 pi) int a(x') / |x - x'| dA'
+// (the Neumann Green's function of the half-space; its Fourier transform is
+// -rho_w a^/k, the added mass above). Discretised on a horizontal grid of
+// square cells of side s: the sheet's particles touching the water are
+// shared bilinearly by the four nearest cell centres (weights w_ic), so
+// that a lattice whose rows do not fit a cell whole still covers it evenly:
+// each column gets the shares of their mass m_c, vertical force F_c (with
+// gravity) and footprint (covered area A_c = min(s^2, sum w_ic a), a the
+// sheet's plan area per particle: stacked rubble does not cover a cell
+// twice); the columns' mean accelerations solve
+//   (diag(m_c) + M_a) a_c = F_c,
+//   M_a,cd = rho_w A_c A_d <1/R>_cd / (2 pi),
+// <1/R>_cd the mean inverse distance between the two cells (exact to 0.1%
+// by sub-cell quadrature for neighbours within 3 cells, the centres' 1/R
+// beyond; an isolated patch of area A has the self term
+// rho_w 2.9732 A^3/2 / (2 pi), the square piston's). Each node then gets
+// sum_c w_ic m_i/m_c of the columns' water forces W_c = -(M_a a)_c: the
+// cells' mean motion carries the added mass, the nodes' motion relative to
+// it (wavelengths shorter than two cells, whose added mass is small) does
+// not. The nodes' effective inverse mass stays symmetric and positive. The solve is implicit (the added mass is many
+// times the ice's, and an explicit pressure would be unstable): conjugate
+// gradients preconditioned by a Cholesky factor of the same matrix from an
+// earlier step, refactored whenever the set of covered cells changes.
+//
+// Checks (tests/unit/plate_added_mass_test.cc): a uniformly accelerated
+// disc gets the baffled piston's added mass 8/3 rho_w R^3 and a square
+// 0.4732 rho_w L^3; a floating bonded block heaves at the period
+// 2 pi sqrt((m + m_a)/(rho_w g A)).
+//
+// Energy: the water force does work on the ice; the energy it takes (the
+// water's kinetic energy, plus what a change of the covered area leaves in
+// the water) is booked at the step's mid velocity, -dt/2 sum_c W_c (v_c,old +
+// v_c,new), as `water_inertia_energy` in the ledger.
+#pragma once
+
+#include "particles/particle_storage.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace floe::particles
+{
+  struct PlateAddedMassParameters
+  {
+    double density   = 1025.0; ///< rho_w (kg/m^3)
+    double level     = 0.0;    ///< still-water level z_w (m)
+    double cell_size = 0.0;    ///< s (m)
+    double footprint = 0.0;    ///< the sheet's plan area per particle a (m^2)
+    double x_lower = 0, y_lower = 0, x_upper = 0, y_upper = 0; ///< the grid (m)
+  };
+
+  class PlateAddedMass
+  {
+  public:
+    /// Refuses (std::invalid_argument) a cell size or footprint that is not
+    /// positive, or a grid of more than 40,000 cells.
+    explicit PlateAddedMass(const PlateAddedMassParameters &par);
+    const PlateAddedMassParameters &parameters() const { return par_; }
+
+    /// Add the water's vertical force to the particles of the columns, from
+    /// the forces already on them (call after every other force, before the
+    /// integrator) and gravity (along -z). Particles [0, n_ice) with a DEM
+    /// sphere and free mass that touch the water take part.
+    void compute(ParticleStorage &p, const Vec3 &gravity, std::size_t n_ice);
+    /// After the integrator: book the new-velocity half of the step's work.
+    void finish_step(const ParticleStorage &p, double dt);
+
+    /// Energy the water has taken from the ice so far (J), and its setter
+    /// for a restart.
+    double energy_taken() const { return energy_taken_; }
+    void   set_energy_taken(double e) { energy_taken_ = e; }
+    /// Added-mass force of the last compute() on the ice (N, along +z).
+    double total_force() const { return total_force_; }
+    std::size_t n_cells() const { return nx_ * ny_; }
+    /// Cells in the system: every cell covered at some step so far.
+    std::size_t n_system_cells() const { return active_.size(); }
+    /// Particles of the last compute() that touched the water outside the
+    /// grid (they get no added mass).
+    std::size_t n_outside() const { return n_outside_; }
+    /// How often the preconditioner was refactored (for the performance
+    /// note), and the conjugate-gradient iterations of the last solve.
+    std::size_t n_factorizations() const { return n_factorizations_; }
+    int         last_iterations() const { return last_iterations_; }
+
+    /// The added-mass matrix applied to a field of cell accelerations
+    /// (cells listed in `cells`, each covering `area`): the water's force on
+    /// each, -(M_a a)_c (N). For the tests.
+    std::vector<double> water_force(const std::vector<std::size_t> &cells,
+                                    const std::vector<double> &area,
+                                    const std::vector<double> &acceleration) const;
+    /// The cell containing (x, y), or n_cells() outside the grid.
+    std::size_t cell_of(double x, double y) const;
+
+  private:
+    double mean_inverse_distance(std::size_t c, std::size_t d) const;
+    void   apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y) const;
+    void   refactor();
+    void   solve();
+
+    PlateAddedMassParameters par_;
+    std::size_t nx_ = 0, ny_ = 0;
+    /// <1/R> between two cells, indexed by |di| + nx |dj| (1/m).
+    std::vector<double> inverse_distance_;
+    // Per step: each node's shares of its four nearest cell centres, the
+    // columns.
+    struct Share
+    {
+      long   i0 = 0, j0 = 0;   ///< the lower-left of the four cells
+      double tx = 0, ty = 0;   ///< bilinear coordinates in them
+      bool   in_water = false;
+    };
+    template <typename Visit>
+    void for_each_share(std::size_t i, Visit &&visit) const;
+    std::vector<Share> share_;
+    std::vector<double> column_mass_, column_force_, coverage_, column_momentum_;
+    static constexpr std::size_t npos = std::size_t(-1);
+    std::vector<std::size_t> slot_; ///< each cell's index among the active ones
+    /// The cells in the system: every cell ever covered, in the order they
+    /// joined (the factor is of this set).
+    std::vector<std::size_t> active_, factored_active_;
+    std::vector<double>      area_;  ///< A_c of the cells in the system
+    Eigen::VectorXd mass_, rhs_, acceleration_, water_force_, r_, z_, q_, d_;
+    Eigen::LLT<Eigen::MatrixXd> factor_;
+    double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
+    std::size_t n_outside_ = 0, n_factorizations_ = 0;
+    int last_iterations_ = 0;
+  };
+} // namespace floe::particles

@@ -1,0 +1,258 @@
+// The water's inertia under a floating sheet (particles/plate_added_mass.h).
+//
+//  - The added-mass operator against the baffled piston: a flat patch
+//    moving normal to a rigid plane bounding deep water, in potential flow,
+//    carries the added mass rho_w/(2 pi) int int dA dA'/|x - x'|. A square of
+//    side L: (4/3)(1 - sqrt 2 + 3 ln(1 + sqrt 2)) rho_w L^3/(2 pi) =
+//    0.47320 rho_w L^3; a disc of radius R: 8/3 rho_w R^3 (the low-frequency
+//    radiation mass of a baffled piston). The square is tiled by whole
+//    cells, so its only error is the quadrature (0.5%); the disc is a
+//    staircase of cells of the same area (2%: a square and a disc of equal
+//    area already differ by 1.2%).
+//  - A floating bonded block released 3 mm above its equilibrium heaves at
+//    omega^2 = k/(M + m_a), k = rho_w g dV_sub/dz the stack's own
+//    hydrostatic stiffness, m_a the rectangle's baffled-piston mass: within
+//    2% in period on cells of 0.15 m (an eighth of the block), and closer
+//    than on cells of 0.3 m (the bilinear shares blur the block's edges over
+//    half a cell, which lowers m_a: -1.5% and -3.4% in period measured);
+//    without the plate added mass at omega^2 = k/M (1%), which shows the
+//    period is measured right. The block is 1.2 m square
+//    and stiff (its flexural length (D_f/(rho_w g))^1/4 = 2.0 m is longer
+//    than it), so it heaves as a rigid piston.
+//  - The energy the water takes equals the work its force does, and a
+//    floating block's mechanical energy plus it is conserved within the
+//    integrator's error (0.5% of the initial heave energy).
+#include "particles/bond_list.h"
+#include "particles/hcp_lattice.h"
+#include "particles/plate_added_mass.h"
+#include "water_support.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace floe;
+using particles::Vec3;
+
+namespace
+{
+  constexpr double rho_w = 1025.0;
+
+  /// int int dA dA'/|x - x'| over an a x b rectangle (closed form; a = b = 1
+  /// gives 2.97321).
+  double rectangle_self_integral(double a, double b)
+  {
+    const double d = std::hypot(a, b);
+    return 2.0 / 3.0 * (a * a * a + b * b * b - d * d * d) + 2.0 * a * b * b * std::asinh(a / b) +
+           2.0 * a * a * b * std::asinh(b / a);
+  }
+
+  particles::PlateAddedMass grid(double s, std::size_t n)
+  {
+    particles::PlateAddedMassParameters a;
+    a.density   = rho_w;
+    a.cell_size = s;
+    a.footprint = 1.0;
+    a.x_upper = a.y_upper = s * double(n);
+    return particles::PlateAddedMass(a);
+  }
+
+  /// Added mass of the cells, all accelerated at 1 m/s^2: minus the sum of
+  /// the water's forces.
+  double uniform_added_mass(const particles::PlateAddedMass &plate,
+                            const std::vector<std::size_t> &cells, double area)
+  {
+    const auto w = plate.water_force(cells, std::vector<double>(cells.size(), area),
+                                     std::vector<double>(cells.size(), 1.0));
+    double m = 0.0;
+    for (double f : w)
+      m -= f;
+    return m;
+  }
+} // namespace
+
+TEST(PlateAddedMass, RectangleIntegralIsTheUnitSquaresConstant)
+{
+  EXPECT_NEAR(rectangle_self_integral(1, 1),
+              4.0 / 3.0 * (1 - std::sqrt(2.0) + 3 * std::log(1 + std::sqrt(2.0))), 1e-12);
+  EXPECT_NEAR(rectangle_self_integral(2, 0.5), rectangle_self_integral(0.5, 2), 1e-12);
+}
+
+TEST(PlateAddedMass, SquareHasTheBaffledPistonMass)
+{
+  for (std::size_t n : {4, 8, 16})
+    {
+      const double L = 2.0, s = L / double(n);
+      const auto plate = grid(s, n);
+      std::vector<std::size_t> cells;
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+          cells.push_back(plate.cell_of((double(i) + 0.5) * s, (double(j) + 0.5) * s));
+      ASSERT_EQ(plate.n_cells(), n * n);
+      const double m     = uniform_added_mass(plate, cells, s * s);
+      const double exact = rho_w * rectangle_self_integral(L, L) / (2.0 * M_PI);
+      test::report("square piston " + std::to_string(n) + "^2 cells: added mass (kg)", m, exact);
+      EXPECT_NEAR(m, exact, 0.005 * exact);
+    }
+}
+
+TEST(PlateAddedMass, DiscHasTheBaffledPistonMass)
+{
+  const std::size_t n = 24;
+  const double      s = 0.1, R = 1.0, c0 = 0.5 * s * double(n);
+  const auto plate = grid(s, n);
+  std::vector<std::size_t> cells;
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::hypot((double(i) + 0.5) * s - c0, (double(j) + 0.5) * s - c0) < R)
+        cells.push_back(plate.cell_of((double(i) + 0.5) * s, (double(j) + 0.5) * s));
+  const double R_area = std::sqrt(double(cells.size()) * s * s / M_PI); // the same area
+  const double m      = uniform_added_mass(plate, cells, s * s);
+  const double exact  = 8.0 / 3.0 * rho_w * R_area * R_area * R_area;
+  test::report("disc piston (" + std::to_string(cells.size()) + " cells): added mass (kg)", m, exact);
+  EXPECT_NEAR(m, exact, 0.02 * exact);
+}
+
+TEST(PlateAddedMass, RefusesBadGrids)
+{
+  particles::PlateAddedMassParameters a;
+  a.cell_size = 0.0;
+  a.footprint = 1.0;
+  a.x_upper = a.y_upper = 1.0;
+  EXPECT_THROW(particles::PlateAddedMass{a}, std::invalid_argument);
+  a.cell_size = 1e-3; // 10^6 cells
+  EXPECT_THROW(particles::PlateAddedMass{a}, std::invalid_argument);
+}
+
+namespace
+{
+  struct Heave
+  {
+    double period = 0.0, expected = 0.0, energy_error = 0.0, water_energy_peak = 0.0;
+  };
+
+  /// A 12 x 14-row x 3-layer block of D = 0.1 m floating in still water,
+  /// lifted 3 mm from its equilibrium and released; the period of its mean
+  /// height over two cycles.
+  Heave heave(bool with_plate, double cell = 0.0)
+  {
+    const double D = 0.1, r = 0.5 * D, s_layer = D * std::sqrt(2.0 / 3.0), g = 9.81;
+    const int    layers = 3;
+    const double V = 4.0 / 3.0 * M_PI * r * r * r;
+    test::WaterScene sc;
+    particles::HcpBox box;
+    box.lower    = Vec3::Zero();
+    box.diameter = D;
+    box.upper    = Vec3(11.5 * D, 13.5 * D * std::sqrt(3.0) / 2.0, (layers - 1) * s_layer);
+    particles::add_hcp_particles(sc.p, box, 800.0, 100.0 * V);
+    particles::BondParameters bp;
+    bp.bond_modulus    = 1e8;
+    bp.normal_strength = bp.shear_strength = 1e12; // must not break
+    particles::bond_touching_pairs(sc.p, sc.bonds, bp, 0);
+    sc.use_bonds = true;
+    sc.gravity   = Vec3(0, 0, -g);
+    const std::size_t n = sc.p.n_particles();
+
+    // Equilibrium level: sum V_cap = M / rho_w (bisection), and the stack's
+    // hydrostatic stiffness there by a central difference.
+    double M = 0.0, x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        M += sc.p.mass(i);
+        x0 = std::min(x0, sc.p.position[i].x()), x1 = std::max(x1, sc.p.position[i].x());
+        y0 = std::min(y0, sc.p.position[i].y()), y1 = std::max(y1, sc.p.position[i].y());
+      }
+    const auto displaced = [&](double level) {
+      double v = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        v += particles::submerged_cap_volume(r, sc.p.position[i].z(), level);
+      return v;
+    };
+    double lo = -r, hi = (layers - 1) * s_layer + r;
+    for (int k = 0; k < 100; ++k)
+      (displaced(0.5 * (lo + hi)) < M / rho_w ? lo : hi) = 0.5 * (lo + hi);
+    const double level = 0.5 * (lo + hi), dz = 1e-4;
+    const double k     = rho_w * g * (displaced(level + dz) - displaced(level - dz)) / (2 * dz);
+
+    particles::HydrostaticWaterParameters w;
+    w.density = rho_w;
+    w.level   = level - 0.003; // the block starts 3 mm above its equilibrium
+    sc.hydrostatic = std::make_unique<particles::HydrostaticWater>(w);
+    // The block's plan: its footprint per node times the nodes, in the
+    // rectangle of its lattice extents (one spacing wider than the centres).
+    const double footprint = 0.5 * std::sqrt(3.0) * D * D / layers;
+    double a = (x1 - x0) + D, b = (y1 - y0) + 0.5 * std::sqrt(3.0) * D;
+    const double scale = std::sqrt(double(n) * footprint / (a * b));
+    a *= scale, b *= scale;
+    const double m_a = with_plate ? rho_w * rectangle_self_integral(a, b) / (2.0 * M_PI) : 0.0;
+    if (with_plate)
+      {
+        particles::PlateAddedMassParameters pa;
+        pa.density   = rho_w;
+        pa.level     = w.level;
+        pa.cell_size = cell;
+        pa.footprint = footprint;
+        pa.x_lower = x0 - 1.0, pa.x_upper = x1 + 1.0, pa.y_lower = y0 - 1.0, pa.y_upper = y1 + 1.0;
+        sc.plate = std::make_unique<particles::PlateAddedMass>(pa);
+      }
+    sc.finalize(0.1 * D);
+    const double pn = M_PI * r / 2 * bp.bond_modulus;
+    sc.dt = 0.3 * std::sqrt(sc.p.mass(0) / pn);
+
+    Heave h;
+    h.expected = 2.0 * M_PI * std::sqrt((M + m_a) / k);
+    // Mean height about its equilibrium (the start minus 3 mm): the upward
+    // zero crossings, interpolated; two full periods after the first.
+    double z_eq = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      z_eq += sc.p.position[i].z();
+    z_eq = z_eq / double(n) - 0.003;
+    const auto mean_offset = [&] {
+      double z = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        z += sc.p.position[i].z();
+      return z / double(n) - z_eq;
+    };
+    const auto energy = [&] {
+      double e = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        e += 0.5 * sc.p.mass(i) * sc.p.velocity[i].squaredNorm() + sc.p.mass(i) * g * sc.p.position[i].z() +
+             sc.hydrostatic->potential(r, sc.p.position[i].z(), g);
+      return e + sc.bond_energy + (sc.plate ? sc.plate->energy_taken() : 0.0);
+    };
+    sc.water_step(); // the bond energy of the start
+    const double e0 = energy(), heave_energy = 0.5 * k * 0.003 * 0.003;
+    std::vector<double> crossings;
+    double previous = mean_offset(), t_prev = sc.time;
+    while (crossings.size() < 3 && sc.time < 10.0 * h.expected)
+      {
+        sc.water_step();
+        const double z = mean_offset();
+        if (previous < 0.0 && z >= 0.0)
+          crossings.push_back(t_prev + (sc.time - t_prev) * (-previous) / (z - previous));
+        previous = z, t_prev = sc.time;
+        h.energy_error = std::max(h.energy_error, std::abs(energy() - e0) / heave_energy);
+        if (sc.plate)
+          h.water_energy_peak = std::max(h.water_energy_peak, sc.plate->energy_taken() / heave_energy);
+      }
+    h.period = crossings.size() == 3 ? 0.5 * (crossings[2] - crossings[0]) : 0.0;
+    return h;
+  }
+} // namespace
+
+TEST(PlateAddedMass, FloatingBlockHeavesWithTheWatersInertia)
+{
+  const Heave free = heave(false);
+  test::report("heave period without the plate added mass (s)", free.period, free.expected);
+  EXPECT_NEAR(free.period, free.expected, 0.01 * free.expected);
+  const Heave plate = heave(true, 0.15), coarse = heave(true, 0.3);
+  test::report("heave period, plate added mass on cells of 0.15 m (s)", plate.period, plate.expected);
+  test::report("heave period, plate added mass on cells of 0.3 m (s)", coarse.period, coarse.expected);
+  EXPECT_NEAR(plate.period, plate.expected, 0.02 * plate.expected);
+  EXPECT_LT(std::abs(plate.period - plate.expected), std::abs(coarse.period - coarse.expected));
+  // The water holds up to most of the heave energy (m_a >> M) and gives it
+  // back: the ledger with the water's share closes.
+  test::report("largest energy error / heave energy", plate.energy_error, 0.0);
+  EXPECT_GT(plate.water_energy_peak, 0.5);
+  EXPECT_LT(plate.energy_error, 0.005);
+}

@@ -23,3 +23,11 @@ deal_ii_setup_target(floe_bench_structure)
 add_executable(floe_bench_sph_throughput sph_throughput.cc)
 target_link_libraries(floe_bench_sph_throughput floe_particles)
 target_compile_options(floe_bench_sph_throughput PRIVATE -O3 ${FLOE_FAST_FLAGS} -Wall -Wextra)
+
+# The plate added mass against the bond forces on the JZ20-2 field sheet
+# (docs/performance.md, "Plate added mass"):
+#   cmake --build BUILD --target floe_bench_plate_added_mass
+#   OMP_WAIT_POLICY=passive BUILD/bench/floe_bench_plate_added_mass 1 (then 2)
+add_executable(floe_bench_plate_added_mass plate_added_mass.cc)
+target_link_libraries(floe_bench_plate_added_mass floe_particles)
+target_compile_options(floe_bench_plate_added_mass PRIVATE -O3 ${FLOE_FAST_FLAGS} -Wall -Wextra)

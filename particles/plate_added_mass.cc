@@ -98,37 +98,37 @@ namespace floe::particles
     return w;
   }
 
-  void PlateAddedMass::apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y) const
+  void PlateAddedMass::extend_inverse_distances()
   {
-    // y = (diag(m) + M_a) x over the active cells.
-    const double k = par_.density / (2.0 * M_PI);
-    const long   n = long(active_.size());
-#pragma omp parallel for schedule(static)
+    // The set only grows, by appending: fill the new rows and columns.
+    const long old = inverse_distances_.rows(), n = long(active_.size());
+    if (old == n)
+      return;
+    inverse_distances_.conservativeResize(n, n);
     for (long a = 0; a < n; ++a)
-      {
-        const std::size_t ca = active_[std::size_t(a)];
-        double sum = 0.0;
-        for (long b = 0; b < n; ++b)
-          if (b != a)
-            sum += area_[std::size_t(b)] * mean_inverse_distance(ca, active_[std::size_t(b)]) * x[b];
-        const double A = area_[std::size_t(a)];
-        y[a] = mass_[a] * x[a] + k * (A * sum + unit_square_self * A * std::sqrt(A) * x[a]);
-      }
+      for (long b = std::max(a, old); b < n; ++b)
+        {
+          const double t = a == b ? 0.0 : mean_inverse_distance(active_[std::size_t(a)], active_[std::size_t(b)]);
+          inverse_distances_(a, b) = inverse_distances_(b, a) = t;
+        }
+  }
+
+  void PlateAddedMass::apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y)
+  {
+    // y = (diag(m) + M_a) x over the cells in the system, M_a = rho_w/(2 pi)
+    // (A T A + the self terms), T the cells' <1/R> with a zero diagonal.
+    const double k = par_.density / (2.0 * M_PI);
+    scratch_ = area_.cwiseProduct(x);
+    y.noalias() = inverse_distances_ * scratch_;
+    y = mass_.cwiseProduct(x) + k * (area_.cwiseProduct(y) + self_.cwiseProduct(x));
   }
 
   void PlateAddedMass::refactor()
   {
-    const double      k = par_.density / (2.0 * M_PI);
-    const std::size_t n = active_.size();
-    Eigen::MatrixXd K(n, n);
-    for (std::size_t a = 0; a < n; ++a)
-      for (std::size_t b = 0; b < n; ++b)
-        {
-          const double A = area_[a];
-          K(long(a), long(b)) = a == b ? mass_[long(a)] + k * unit_square_self * A * std::sqrt(A)
-                                       : k * A * area_[b] * mean_inverse_distance(active_[a], active_[b]);
-        }
-    factor_.compute(K);
+    const double k = par_.density / (2.0 * M_PI);
+    factored_matrix_ = k * (area_.asDiagonal() * inverse_distances_ * area_.asDiagonal());
+    factored_matrix_.diagonal() += mass_ + k * self_;
+    factor_.compute(factored_matrix_);
     factored_active_ = active_;
     ++n_factorizations_;
   }
@@ -243,19 +243,24 @@ namespace floe::particles
     if (na == 0)
       return;
     const double full = s * s, decoupled = par_.density * s * s * s;
-    area_.resize(active_.size());
+    area_.resize(na);
+    self_.resize(na);
     mass_.resize(na);
     rhs_.resize(na);
     for (long a = 0; a < na; ++a)
       {
         const std::size_t c = active_[std::size_t(a)];
         const bool covered = column_mass_[c] > 0.0;
-        area_[std::size_t(a)] = covered ? std::min(full, coverage_[c]) : 0.0;
+        area_[a] = covered ? std::min(full, coverage_[c]) : 0.0;
+        self_[a] = unit_square_self * area_[a] * std::sqrt(area_[a]);
         mass_[a] = covered ? column_mass_[c] : decoupled;
         rhs_[a]  = covered ? column_force_[c] : 0.0;
       }
     if (grown)
-      factored_active_.clear();
+      {
+        extend_inverse_distances();
+        factored_active_.clear();
+      }
     solve();
     // The water's force on each column, -(M_a a)_c = m_c a_c - F_c.
     water_force_.resize(na);
@@ -306,5 +311,52 @@ namespace floe::particles
           new_power += water_force_[a] * column_momentum_[c] / column_mass_[c];
       }
     energy_taken_ -= 0.5 * dt * (old_power_ + new_power);
+  }
+
+  void PlateAddedMass::save(StateWriter &w, const std::string &prefix) const
+  {
+    w.put(prefix + "energy_taken", energy_taken_);
+    w.put(prefix + "cells", active_);
+    w.put(prefix + "factored_cells", factored_active_);
+    const std::size_t nf = std::size_t(factored_matrix_.rows());
+    w.put_count(prefix + "factored_size", factored_active_.empty() ? 0 : nf);
+    if (!factored_active_.empty())
+      w.put_doubles(prefix + "factored_matrix", factored_matrix_.data(), nf, nf);
+    w.put(prefix + "acceleration",
+          std::vector<double>(acceleration_.data(), acceleration_.data() + acceleration_.size()));
+    w.put_count(prefix + "factorizations", n_factorizations_);
+  }
+
+  void PlateAddedMass::restore(const StateReader &r, const std::string &prefix)
+  {
+    energy_taken_ = r.get_double(prefix + "energy_taken");
+    std::vector<std::size_t> cells;
+    r.get(prefix + "cells", cells);
+    for (const std::size_t c : active_)
+      slot_[c] = npos;
+    active_.clear();
+    for (const std::size_t c : cells)
+      {
+        if (c >= n_cells() || slot_[c] != npos)
+          throw StateError("'" + prefix + "cells' does not fit this run's added-mass grid");
+        slot_[c] = active_.size();
+        active_.push_back(c);
+      }
+    inverse_distances_.resize(0, 0);
+    extend_inverse_distances();
+    r.get(prefix + "factored_cells", factored_active_);
+    const std::size_t nf = r.get_count(prefix + "factored_size");
+    if (nf != (factored_active_.empty() ? 0 : factored_active_.size()))
+      throw StateError("'" + prefix + "factored_size' does not match its cells");
+    if (nf > 0)
+      {
+        factored_matrix_.resize(long(nf), long(nf));
+        r.get_doubles(prefix + "factored_matrix", factored_matrix_.data(), nf, nf);
+        factor_.compute(factored_matrix_);
+      }
+    std::vector<double> a;
+    r.get(prefix + "acceleration", a);
+    acceleration_ = Eigen::Map<const Eigen::VectorXd>(a.data(), long(a.size()));
+    n_factorizations_ = r.get_count(prefix + "factorizations");
   }
 } // namespace floe::particles

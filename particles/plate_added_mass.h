@@ -54,6 +54,7 @@
 #pragma once
 
 #include "particles/particle_storage.h"
+#include "particles/state_archive.h"
 
 #include <Eigen/Dense>
 
@@ -86,10 +87,13 @@ namespace floe::particles
     /// After the integrator: book the new-velocity half of the step's work.
     void finish_step(const ParticleStorage &p, double dt);
 
-    /// Energy the water has taken from the ice so far (J), and its setter
-    /// for a restart.
+    /// Energy the water has taken from the ice so far (J).
     double energy_taken() const { return energy_taken_; }
-    void   set_energy_taken(double e) { energy_taken_ = e; }
+    /// Checkpoint: the cells in the system in their order, the matrix of the
+    /// current factor and the last solution (the next solve's start), so
+    /// that a restarted run repeats the uninterrupted one bit for bit.
+    void save(StateWriter &w, const std::string &prefix) const;
+    void restore(const StateReader &r, const std::string &prefix);
     /// Added-mass force of the last compute() on the ice (N, along +z).
     double total_force() const { return total_force_; }
     std::size_t n_cells() const { return nx_ * ny_; }
@@ -114,7 +118,8 @@ namespace floe::particles
 
   private:
     double mean_inverse_distance(std::size_t c, std::size_t d) const;
-    void   apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y) const;
+    void   extend_inverse_distances();
+    void   apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y);
     void   refactor();
     void   solve();
 
@@ -139,8 +144,11 @@ namespace floe::particles
     /// The cells in the system: every cell ever covered, in the order they
     /// joined (the factor is of this set).
     std::vector<std::size_t> active_, factored_active_;
-    std::vector<double>      area_;  ///< A_c of the cells in the system
-    Eigen::VectorXd mass_, rhs_, acceleration_, water_force_, r_, z_, q_, d_;
+    Eigen::MatrixXd inverse_distances_; ///< <1/R> between them, zero diagonal (1/m)
+    /// A_c of the cells in the system and their self terms 2.9732 A_c^3/2.
+    Eigen::VectorXd area_, self_;
+    Eigen::VectorXd scratch_, mass_, rhs_, acceleration_, water_force_, r_, z_, q_, d_;
+    Eigen::MatrixXd             factored_matrix_; ///< what factor_ factors
     Eigen::LLT<Eigen::MatrixXd> factor_;
     double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
     std::size_t n_outside_ = 0, n_factorizations_ = 0;

@@ -324,7 +324,7 @@ namespace floe::simulation
     w.put("simulation/wall_energy", wall_energy_);
     w.put("simulation/water_drag", water_drag_);
     if (plate_)
-      w.put("simulation/water_inertia", plate_->energy_taken());
+      plate_->save(w, "plate_added_mass/");
     w.put("simulation/initial_energy", initial_energy_);
     w.put("simulation/next_series", next_series_);
     w.put("simulation/next_snapshot", next_snapshot_);
@@ -434,7 +434,7 @@ namespace floe::simulation
     wall_energy_    = r.get_double("simulation/wall_energy");
     water_drag_     = r.get_double("simulation/water_drag");
     if (plate_)
-      plate_->set_energy_taken(r.get_double("simulation/water_inertia"));
+      plate_->restore(r, "plate_added_mass/");
     initial_energy_ = r.get_double("simulation/initial_energy");
     next_series_    = r.get_double("simulation/next_series");
     next_snapshot_  = r.get_double("simulation/next_snapshot");

@@ -56,6 +56,7 @@ namespace
     {"zero water-wall stiffness", "lab-bending", "Walls/Water stiffness factor", "0"},
     {"water-wall stiffness past the stable step", "lab-bending", "Walls/Water stiffness factor", "100"},
     {"floating without water", "block-on-cantilever", "Specimen/Float", "true"},
+    {"plate added mass without water", "block-on-cantilever", "Water/Plate added mass", "true"},
     {"zero coupling substeps", "block-on-cantilever", "Coupling/Substeps", "0"},
     {"missing mesh", "block-on-cantilever", "Structure/Mesh/File", "no-such-mesh.geo"},
     {"mesh without the named group", "block-on-cantilever", "Structure/Mesh/Contact groups", "deck"},

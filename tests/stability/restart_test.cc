@@ -343,6 +343,20 @@ TEST(Restart, KilledFloatingRunRestartedIsBitIdentical)
                    "particles_00008.vtu", "restart-floating", false);
 }
 
+// The same with the water's inertia under the block (Water/Plate added
+// mass): the cells in the system, the factor's matrix and the last solution
+// are state.
+TEST(Restart, KilledPlateAddedMassRunRestartedIsBitIdentical)
+{
+  kill_and_restart(source_dir + "/cases/floating-block/case.prm",
+                   {"Time/End time=1", "Output/Snapshot interval=0.05",
+                    "Checkpoint/Interval=0.3", "Loading/Pusher velocity=0.2, 0, 0",
+                    "Loading/Pusher ramp time=0.2", "Loading/Driver=band",
+                    "Loading/Band depth=0.06", "Water/Added mass coefficient=0",
+                    "Water/Plate added mass=true", "Water/Added mass cell size=0.1"},
+                   "particles_00008.vtu", "restart-plate", false);
+}
+
 // Refused before the run, naming the case, Checkpoint/File and the
 // checkpoint, and leaving the output as it was: no checkpoint, a truncated
 // one, one of another case.

@@ -2,7 +2,9 @@
 
 #include "particles/neighbor_list.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace floe::particles
@@ -54,16 +56,137 @@ namespace floe::particles
     return x;
   }
 
+  std::vector<Vec3> hcp_grain_positions(const HcpBox &box, const HcpGrains &grains)
+  {
+    if (box.stacking_axis != 2)
+      throw std::invalid_argument("HCP grains: the layers must be normal to z");
+    const double g = grains.grain_size, D = box.diameter;
+    if (!(g >= 2.0 * D))
+      throw std::invalid_argument("HCP grains: the grain size must be at least two diameters");
+    const Vec3   ext = box.upper - box.lower;
+    const double eps = 1e-9 * D;
+    // Seeds on a jittered grid (+-0.4 g) that covers the plan with one row
+    // of grains beyond each edge; an angle and an offset per grain.
+    std::mt19937_64 rng(grains.seed);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int nx = int(std::ceil(ext.x() / g)) + 3, ny = int(std::ceil(ext.y() / g)) + 3;
+    struct Grain
+    {
+      double x, y, angle, ox, oy;
+    };
+    std::vector<Grain> seeds;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        {
+          Grain s;
+          s.x     = box.lower.x() + (i - 1 + 0.5 + 0.8 * (unit(rng) - 0.5)) * g;
+          s.y     = box.lower.y() + (j - 1 + 0.5 + 0.8 * (unit(rng) - 0.5)) * g;
+          s.angle = unit(rng) * M_PI / 3.0;
+          s.ox    = unit(rng) * D;
+          s.oy    = unit(rng) * D;
+          seeds.push_back(s);
+        }
+    const auto nearest = [&](double x, double y) {
+      // The nearest seed lies within two grid cells of the point's cell.
+      const int ci = int(std::floor((x - box.lower.x()) / g)) + 1, cj = int(std::floor((y - box.lower.y()) / g)) + 1;
+      std::size_t best = 0;
+      double      d2   = 1e300;
+      for (int j = std::max(0, cj - 2); j <= std::min(ny - 1, cj + 2); ++j)
+        for (int i = std::max(0, ci - 2); i <= std::min(nx - 1, ci + 2); ++i)
+          {
+            const Grain &s = seeds[std::size_t(i + nx * j)];
+            const double e = (x - s.x) * (x - s.x) + (y - s.y) * (y - s.y);
+            if (e < d2)
+              d2 = e, best = std::size_t(i + nx * j);
+          }
+      return best;
+    };
+    // Each grain's lattice over a square of 4 g about its seed (its Voronoi
+    // cell lies within 1.9 g of the seed), turned and shifted, kept where
+    // the grain is the nearest and inside the box.
+    // Points of a grain's lattice just beyond its cell (within one D of the
+    // boundary) are kept aside: the second pass below fills the boundary's
+    // gaps with them.
+    std::vector<Vec3> x, spill;
+    for (std::size_t k = 0; k < seeds.size(); ++k)
+      {
+        const Grain &s = seeds[k];
+        HcpBox local;
+        local.diameter = D;
+        local.lower    = Vec3(-2.0 * g, -2.0 * g, 0.0);
+        local.upper    = Vec3(2.0 * g, 2.0 * g, ext.z());
+        const double c = std::cos(s.angle), sn = std::sin(s.angle);
+        for (const Vec3 &q : hcp_positions(local))
+          {
+            const double lx = q.x() + s.ox, ly = q.y() + s.oy;
+            const double px = s.x + c * lx - sn * ly, py = s.y + sn * lx + c * ly;
+            if (px < box.lower.x() - eps || px > box.upper.x() + eps || py < box.lower.y() - eps ||
+                py > box.upper.y() + eps)
+              continue;
+            const std::size_t m = nearest(px, py);
+            if (m == k)
+              x.emplace_back(px, py, box.lower.z() + q.z());
+            else if (std::hypot(px - s.x, py - s.y) - std::hypot(px - seeds[m].x, py - seeds[m].y) < 2.0 * D)
+              spill.emplace_back(px, py, box.lower.z() + q.z());
+          }
+      }
+    // Across the boundaries: drop the later of two centres closer than
+    // min_distance D (a cell hash of side D), the cells' own points first,
+    // then the spilled ones where they fit.
+    const double dmin2 = grains.min_distance * grains.min_distance * D * D;
+    const int    hx = int(std::ceil((ext.x() + 2 * D) / D)) + 1, hy = int(std::ceil((ext.y() + 2 * D) / D)) + 1;
+    const int    hz = int(std::ceil((ext.z() + 2 * D) / D)) + 1;
+    std::vector<std::vector<std::size_t>> cells(std::size_t(hx) * hy * hz);
+    const auto cell = [&](const Vec3 &q, int &i, int &j, int &l) {
+      i = int(std::floor((q.x() - box.lower.x() + D) / D));
+      j = int(std::floor((q.y() - box.lower.y() + D) / D));
+      l = int(std::floor((q.z() - box.lower.z() + D) / D));
+    };
+    std::vector<Vec3> kept;
+    x.insert(x.end(), spill.begin(), spill.end());
+    for (const Vec3 &q : x)
+      {
+        int i, j, l;
+        cell(q, i, j, l);
+        bool clash = false;
+        for (int dl = -1; dl <= 1 && !clash; ++dl)
+          for (int dj = -1; dj <= 1 && !clash; ++dj)
+            for (int di = -1; di <= 1 && !clash; ++di)
+              {
+                const int a = i + di, b = j + dj, e = l + dl;
+                if (a < 0 || b < 0 || e < 0 || a >= hx || b >= hy || e >= hz)
+                  continue;
+                for (const std::size_t m : cells[std::size_t(a + hx * (b + hy * e))])
+                  if ((kept[m] - q).squaredNorm() < dmin2)
+                    {
+                      clash = true;
+                      break;
+                    }
+              }
+        if (clash)
+          continue;
+        cells[std::size_t(i + hx * (j + hy * l))].push_back(kept.size());
+        kept.push_back(q);
+      }
+    return kept;
+  }
+
+  std::size_t add_spheres(ParticleStorage &p, const std::vector<Vec3> &centres, double diameter,
+                          double dem_density, double sph_mass, int material)
+  {
+    const std::size_t first = p.n_particles();
+    const double      r     = 0.5 * diameter;
+    const double      m     = dem_density * 4.0 / 3.0 * M_PI * r * r * r;
+    for (const Vec3 &x : centres)
+      p.add(x, r, m, sph_mass, material);
+    return first;
+  }
+
   std::size_t add_hcp_particles(ParticleStorage &p, const HcpBox &box,
                                 double dem_density, double sph_mass,
                                 int material)
   {
-    const std::size_t first = p.n_particles();
-    const double      r     = 0.5 * box.diameter;
-    const double      m     = dem_density * 4.0 / 3.0 * M_PI * r * r * r;
-    for (const Vec3 &x : hcp_positions(box))
-      p.add(x, r, m, sph_mass, material);
-    return first;
+    return add_spheres(p, hcp_positions(box), box.diameter, dem_density, sph_mass, material);
   }
 
   std::size_t bond_touching_pairs(const ParticleStorage &p, BondList &bonds,

@@ -146,6 +146,17 @@ namespace floe::simulation
                       "rows: with rows along x (the drift in the field cases) a crack along "
                       "the drift follows a row and one across it must zigzag; y turns the "
                       "layers by 90 degrees. The lab specimens keep rows along x.");
+    prm.declare_entry("Lattice", "hcp", Selection("hcp|hcp grains"),
+                      "Test = none: hcp, one HCP lattice (rows along Row direction); hcp "
+                      "grains, the plan cut into grains of Grain size, each an HCP lattice "
+                      "turned about z by its own random angle (particles/hcp_lattice.h), so "
+                      "that cracks do not run along one lattice's rows. The grains keep "
+                      "HCP's layers; their boundaries hold fewer spheres and bonds (bonded "
+                      "across gaps up to 0.15 D).");
+    prm.declare_entry("Grain size", "0", Double(0),
+                      "Lattice = hcp grains: the spacing of the grains' seeds (m); 0: 13 D.");
+    prm.declare_entry("Grain seed", "1", Integer(1),
+                      "Lattice = hcp grains: seed of the grains' angles, offsets and shapes.");
     prm.declare_entry("Ice", "true", Bool(),
                       "Test = none: build the bonded HCP ice block (false: water only).");
     prm.declare_entry("Position", "0, 0, 0", List(Double(), 3, 3),
@@ -490,6 +501,9 @@ namespace floe::simulation
     c.position = read_vector(prm, "Position");
     c.float_ice = prm.get_bool("Float");
     c.row_direction = prm.get("Row direction");
+    c.lattice       = prm.get("Lattice");
+    c.grain_size    = prm.get_double("Grain size");
+    c.grain_seed    = unsigned(prm.get_integer("Grain seed"));
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -723,6 +737,11 @@ namespace floe::simulation
     if (c.has("hydrostatic water"))
       require(c.has("gravity"), c, "Scene/Effects",
               "buoyancy needs gravity: add 'gravity' to Effects");
+    if (c.lattice == "hcp grains")
+      require(!c.is_lab() && (c.grain_size == 0.0 || c.grain_size >= 2.0 * c.diameter), c,
+              "Specimen/Grain size",
+              "the grains are for Test = none, and a grain must be at least two particle "
+              "diameters across (0: 13 D)");
     if (c.plate_added_mass)
       {
         require(c.has("hydrostatic water") && !c.is_lab() && c.ice, c, "Water/Plate added mass",

@@ -65,6 +65,9 @@ namespace floe::simulation
     std::string band_edges  = "far";    ///< driver band: far | far and sides
     bool   float_ice = false;      ///< start the block at its floating equilibrium
     std::string row_direction = "x"; ///< Test = none: HCP rows along x | y
+    std::string lattice = "hcp";     ///< Test = none: hcp | hcp grains
+    double      grain_size = 0.0;    ///< hcp grains: seed spacing (m); 0: 13 D
+    unsigned    grain_seed = 1;
     double max_displacement  = 0.01;
     double stop_fraction     = 0.5;
     double span              = 1.0;

@@ -86,10 +86,22 @@ namespace floe::simulation
     box.diameter      = par_.diameter;
     box.stacking_axis = 2;
     box.row_axis      = par_.row_direction == "y" ? 1 : 0;
-    const std::size_t first =
-      particles::add_hcp_particles(particles_, box, par_.dem_density, par_.sph_mass());
+    const bool grains = par_.lattice == "hcp grains";
+    std::size_t first = 0;
+    if (grains)
+      {
+        particles::HcpGrains g;
+        g.grain_size = par_.grain_size > 0 ? par_.grain_size : 13.0 * par_.diameter;
+        g.seed       = par_.grain_seed;
+        first = particles::add_spheres(particles_, particles::hcp_grain_positions(box, g), par_.diameter,
+                                       par_.dem_density, par_.sph_mass());
+      }
+    else
+      first = particles::add_hcp_particles(particles_, box, par_.dem_density, par_.sph_mass());
+    // Grains: bond across the boundaries' gaps too (up to 1.15 D; the
+    // second neighbours of a lattice are at 1.41 D).
     if (par_.has("bonds"))
-      particles::bond_touching_pairs(particles_, bonds_, par_.bond, first);
+      particles::bond_touching_pairs(particles_, bonds_, par_.bond, first, grains ? 0.15 : 1e-6);
     bonds_.finalize(particles_.n_particles());
     add_driver(first);
   }

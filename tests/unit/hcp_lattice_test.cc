@@ -176,4 +176,86 @@ namespace
     test::report("HCP centres per volume in an inner window", count, expected);
     EXPECT_NEAR(count / expected, 1.0, 0.05);
   }
+  // A sheet of HCP grains (Specimen/Lattice = hcp grains): 6 x 6 m, 3
+  // layers of D = 0.1 m, grains of 1.3 m (13 D, the field cases' default).
+  //  - no two centres closer than min_distance D = 0.98 D (the generator's
+  //    rule: a broken bond releases at most a 2% overlap);
+  //  - the grain boundaries cost centres: away from the edges the packing
+  //    keeps more than 90% of HCP's (measured 0.917; 0.88 for grains of 8 D);
+  //  - bonded with a tolerance of 0.15 D, middle-layer spheres keep at least
+  //    10.5 bonds on average (measured 11.1; 12 inside a grain);
+  //  - the lattice's orientation is gone at the sheet's scale: the in-layer
+  //    bonds' sixfold order |<exp(6 i phi)>| is 1 for one lattice (every
+  //    bond at a multiple of 60 degrees) and about 1/sqrt(N) for N grains
+  //    at random angles; with the ~30 grains here (measured 0.23) it is
+  //    asserted below 0.4;
+  //  - the same seed gives the same sheet, another seed another.
+  TEST(Hcp, GrainsTurnTheRowsAndKeepThePacking)
+  {
+    HcpBox box;
+    box.diameter = 0.1;
+    box.upper    = Vec3(6.0, 6.0, 2 * 0.1 * std::sqrt(2.0 / 3.0));
+    particles::HcpGrains grains;
+    grains.grain_size = 1.3;
+    const std::vector<Vec3> x = particles::hcp_grain_positions(box, grains);
+    const double D = box.diameter, L = 6.0, margin = 0.6;
+    particles::ParticleStorage p;
+    particles::add_spheres(p, x, D, 900.0, 0.0);
+    {
+      particles::NeighborList list(0.0);
+      list.build(p);
+      double closest = 1e9;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::uint32_t k = list.row_begin(i); k < list.row_begin(i + 1); ++k)
+          closest = std::min(closest, (x[list.neighbor(k)] - x[i]).norm());
+      test::report("grains: closest centres / D", closest / D, 0.98);
+      EXPECT_GE(closest, 0.98 * D * (1 - 1e-12));
+    }
+    const auto inner = [&](const Vec3 &v) {
+      return v.x() > margin && v.x() < L - margin && v.y() > margin && v.y() < L - margin;
+    };
+    const double n_inner = double(std::count_if(x.begin(), x.end(), inner));
+    const double hcp     = 3.0 * (L - 2 * margin) * (L - 2 * margin) / (0.5 * std::sqrt(3.0) * D * D);
+    test::report("grains: centres per volume / HCP's", n_inner / hcp, 1.0);
+    EXPECT_GT(n_inner / hcp, 0.90);
+    EXPECT_LT(n_inner / hcp, 1.0 + 1e-9);
+
+    particles::BondList bonds;
+    particles::bond_touching_pairs(p, bonds, particles::BondParameters{}, 0, 0.15);
+    bonds.finalize(p.n_particles());
+    std::vector<int> count;
+    bonds.intact_count(count);
+    double sum = 0.0, n_middle = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (inner(x[i]) && std::abs(x[i].z() - box.upper.z() / 2) < 1e-6)
+        sum += count[i], n_middle += 1.0;
+    test::report("grains: mean bonds of a middle-layer interior sphere", sum / n_middle, 12.0);
+    EXPECT_GE(sum / n_middle, 10.5);
+
+    const auto sixfold_order = [](const particles::ParticleStorage &q, const particles::BondList &bl) {
+      double c = 0.0, s = 0.0, n = 0.0;
+      for (std::size_t b = 0; b < bl.n_bonds(); ++b)
+        {
+          const Vec3 d = q.position[bl.second(b)] - q.position[bl.first(b)];
+          if (std::abs(d.z()) > 1e-6)
+            continue;
+          const double phi = std::atan2(d.y(), d.x());
+          c += std::cos(6 * phi), s += std::sin(6 * phi), n += 1.0;
+        }
+      return std::hypot(c, s) / n;
+    };
+    test::report("grains: sixfold order of the in-layer bonds", sixfold_order(p, bonds), 0.0);
+    EXPECT_LT(sixfold_order(p, bonds), 0.4);
+    {
+      // The check can fail: one lattice has order 1.
+      const Lattice one = build(box);
+      EXPECT_NEAR(sixfold_order(one.p, one.bonds), 1.0, 1e-9);
+    }
+
+    EXPECT_EQ(particles::hcp_grain_positions(box, grains), x);
+    grains.seed = 2;
+    EXPECT_NE(particles::hcp_grain_positions(box, grains), x);
+    grains.grain_size = 1.5 * D;
+    EXPECT_THROW(particles::hcp_grain_positions(box, grains), std::invalid_argument);
+  }
 } // namespace

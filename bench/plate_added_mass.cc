@@ -49,7 +49,7 @@ int main(int argc, char **argv)
   PlateAddedMass plate(a);
   const Vec3   g(0, 0, -9.81);
   const double dt = 1.8e-5;
-  double t_bonds = 0.0, t_plate = 0.0;
+  double t_bonds = 0.0, t_plate = 0.0, t_compute = 0.0, t_integrate = 0.0, t_finish = 0.0;
   const auto seconds = [](auto t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -64,8 +64,13 @@ int main(int argc, char **argv)
         p.force[i].z() += 50.0 * std::sin(0.8 * p.position[i].x() - 20.0 * k * dt);
       t0 = std::chrono::steady_clock::now();
       plate.compute(p, g, p.n_particles());
+      t_compute += seconds(t0);
+      const auto t1 = std::chrono::steady_clock::now();
       advance_symplectic_euler(p, g, dt);
+      t_integrate += seconds(t1);
+      const auto t2 = std::chrono::steady_clock::now();
       plate.finish_step(p, dt);
+      t_finish += seconds(t2);
       t_plate += seconds(t0);
     }
   // t_plate includes the integrator (a fraction of the bond time): it is
@@ -77,4 +82,6 @@ int main(int argc, char **argv)
               "%zu factorisations, last solve %d CG iterations\n",
               1e3 * t_plate / steps, t_plate / t_bonds, plate.n_factorizations(),
               plate.last_iterations());
+  std::printf("  of which compute %.3f, integrator %.3f, finish_step %.3f ms/step\n", 1e3 * t_compute / steps,
+              1e3 * t_integrate / steps, 1e3 * t_finish / steps);
 }

@@ -199,8 +199,11 @@ namespace floe::particles
     std::fill(column_force_.begin(), column_force_.end(), 0.0);
     std::fill(coverage_.begin(), coverage_.end(), 0.0);
     std::fill(column_momentum_.begin(), column_momentum_.end(), 0.0);
-    n_outside_ = 0;
-    bool grown = false;
+    // The nodes' shares in parallel (each its own), then their sums over
+    // the cells in node order, so that the result does not depend on the
+    // thread count.
+    std::size_t outside = 0;
+#pragma omp parallel for schedule(static) reduction(+ : outside)
     for (std::size_t i = 0; i < n; ++i)
       {
         Share &sh = share_[i];
@@ -210,7 +213,7 @@ namespace floe::particles
           continue;
         if (cell_of(x.x(), x.y()) == n_cells())
           {
-            ++n_outside_;
+            ++outside;
             continue;
           }
         // The node's share w of the four nearest cell centres (bilinear):
@@ -220,6 +223,13 @@ namespace floe::particles
         sh.i0 = long(std::floor(fx)), sh.j0 = long(std::floor(fy));
         sh.tx = fx - double(sh.i0), sh.ty = fy - double(sh.j0);
         sh.in_water = true;
+      }
+    n_outside_ = outside;
+    bool grown = false;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (!share_[i].in_water)
+          continue;
         const double m = p.mass(i), f = p.force[i].z() + m * gravity.z(), mv = m * p.velocity[i].z();
         for_each_share(i, [&](std::size_t c, double w) {
           column_mass_[c] += w * m;
@@ -278,6 +288,7 @@ namespace floe::particles
     // (B the shares, D = diag(m_c)) stays symmetric and positive
     // (Cauchy-Schwarz on the shares), so the step is as stable as without
     // the water; with shares of one cell each it is the exact solve.
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       {
         if (!share_[i].in_water)

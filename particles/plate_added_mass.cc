@@ -144,7 +144,7 @@ namespace floe::particles
         acceleration_ = factor_.solve(rhs_);
       }
     else if (acceleration_.size() != n)
-      acceleration_ = factor_.solve(rhs_); // (cannot happen: a grown set is refactored)
+      acceleration_ = factor_.solve(rhs_);
     r_.resize(n);
     q_.resize(n);
     apply_added_mass(acceleration_, q_);
@@ -244,9 +244,32 @@ namespace floe::particles
             }
         });
       }
-    // The cells that were ever covered stay in the system (an uncovered one
-    // as a decoupled row), so that the factor is recomputed only when the
-    // set grows.
+    // Cells once covered stay in the system (an uncovered one as a
+    // decoupled row), so that the factor is recomputed only when the set
+    // grows. A drifting sheet leaves cells behind: once more than a quarter
+    // of the system is uncovered, it is rebuilt from the covered cells, in
+    // cell order.
+    std::size_t uncovered = 0;
+    for (const std::size_t c : active_)
+      uncovered += column_mass_[c] == 0.0;
+    if (uncovered > std::max<std::size_t>(16, (active_.size() - uncovered) / 4))
+      {
+        std::vector<std::size_t> covered;
+        for (const std::size_t c : active_)
+          {
+            slot_[c] = npos;
+            if (column_mass_[c] > 0.0)
+              covered.push_back(c);
+          }
+        std::sort(covered.begin(), covered.end());
+        active_ = covered;
+        for (std::size_t a = 0; a < active_.size(); ++a)
+          slot_[active_[a]] = a;
+        inverse_distances_.resize(0, 0);
+        acceleration_.resize(0);
+        grown = true;
+        ++n_rebuilds_;
+      }
     const long na = long(active_.size());
     total_force_ = 0.0;
     old_power_   = 0.0;
@@ -336,6 +359,7 @@ namespace floe::particles
     w.put(prefix + "acceleration",
           std::vector<double>(acceleration_.data(), acceleration_.data() + acceleration_.size()));
     w.put_count(prefix + "factorizations", n_factorizations_);
+    w.put_count(prefix + "rebuilds", n_rebuilds_);
   }
 
   void PlateAddedMass::restore(const StateReader &r, const std::string &prefix)
@@ -369,5 +393,6 @@ namespace floe::particles
     r.get(prefix + "acceleration", a);
     acceleration_ = Eigen::Map<const Eigen::VectorXd>(a.data(), long(a.size()));
     n_factorizations_ = r.get_count(prefix + "factorizations");
+    n_rebuilds_       = r.get_count(prefix + "rebuilds");
   }
 } // namespace floe::particles

@@ -97,7 +97,7 @@ namespace floe::particles
     /// Added-mass force of the last compute() on the ice (N, along +z).
     double total_force() const { return total_force_; }
     std::size_t n_cells() const { return nx_ * ny_; }
-    /// Cells in the system: every cell covered at some step so far.
+    /// Cells in the system: those covered since it was last rebuilt.
     std::size_t n_system_cells() const { return active_.size(); }
     /// Particles of the last compute() that touched the water outside the
     /// grid (they get no added mass).
@@ -106,6 +106,9 @@ namespace floe::particles
     /// note), and the conjugate-gradient iterations of the last solve.
     std::size_t n_factorizations() const { return n_factorizations_; }
     int         last_iterations() const { return last_iterations_; }
+    /// How often the system was rebuilt from the covered cells (a drifting
+    /// sheet leaves cells behind).
+    std::size_t n_rebuilds() const { return n_rebuilds_; }
 
     /// The added-mass matrix applied to a field of cell accelerations
     /// (cells listed in `cells`, each covering `area`): the water's force on
@@ -151,7 +154,7 @@ namespace floe::particles
     Eigen::MatrixXd             factored_matrix_; ///< what factor_ factors
     Eigen::LLT<Eigen::MatrixXd> factor_;
     double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
-    std::size_t n_outside_ = 0, n_factorizations_ = 0;
+    std::size_t n_outside_ = 0, n_factorizations_ = 0, n_rebuilds_ = 0;
     int last_iterations_ = 0;
   };
 } // namespace floe::particles

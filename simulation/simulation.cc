@@ -226,8 +226,7 @@ namespace floe::simulation
 
   void Simulation::build_plate_added_mass()
   {
-    // The grid covers the ice's plan with room for its drift over the run
-    // (driver speed x End time) and 1 m for its lateral spread, on every side.
+    // The grid covers the ice's plan.
     particles::PlateAddedMassParameters a;
     a.density   = par_.water.density;
     a.level     = par_.water.level;
@@ -248,9 +247,12 @@ namespace floe::simulation
     for (std::size_t k = 1; k < heights.size(); ++k)
       layers += heights[k] - heights[k - 1] > 0.25 * par_.diameter;
     a.footprint = 0.5 * std::sqrt(3.0) * par_.diameter * par_.diameter / double(layers);
-    const Vec3 v(par_.pusher_velocity[0], par_.pusher_velocity[1], par_.pusher_velocity[2]);
-    const double pad = 1.0 + v.norm() * par_.end_time + a.cell_size;
-    a.x_lower = x0 - pad, a.x_upper = x1 + pad, a.y_lower = y0 - pad, a.y_upper = y1 + pad;
+    // Room for the drift over the run (driver velocity x End time, on the
+    // side it drifts to) and 1 m plus a cell for the lateral spread.
+    const Vec3   drift = par_.end_time * Vec3(par_.pusher_velocity[0], par_.pusher_velocity[1], 0.0);
+    const double pad   = 1.0 + a.cell_size;
+    a.x_lower = x0 - pad + std::min(0.0, drift.x()), a.x_upper = x1 + pad + std::max(0.0, drift.x());
+    a.y_lower = y0 - pad + std::min(0.0, drift.y()), a.y_upper = y1 + pad + std::max(0.0, drift.y());
     try
       {
         plate_ = std::make_unique<particles::PlateAddedMass>(a);

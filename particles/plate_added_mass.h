@@ -37,15 +37,18 @@
 // sum_c w_ic m_i/m_c of the columns' water forces W_c = -(M_a a)_c: the
 // cells' mean motion carries the added mass, the nodes' motion relative to
 // it (wavelengths shorter than two cells, whose added mass is small) does
-// not. The nodes' effective inverse mass stays symmetric and positive. The solve is implicit (the added mass is many
-// times the ice's, and an explicit pressure would be unstable): conjugate
-// gradients preconditioned by a Cholesky factor of the same matrix from an
-// earlier step, refactored whenever the set of covered cells changes.
+// not. The nodes' effective inverse mass stays symmetric and positive.
+// The solve is implicit (the added mass is many times the ice's, and an
+// explicit pressure would be unstable): conjugate gradients preconditioned
+// by a Cholesky factor of the same matrix from an earlier step. Cells once
+// covered stay in the system, so the factor is recomputed when a cell
+// joins, when more than 8 iterations were needed, or when the system is
+// rebuilt because a quarter of it is no longer covered.
 //
 // Checks (tests/unit/plate_added_mass_test.cc): a uniformly accelerated
 // disc gets the baffled piston's added mass 8/3 rho_w R^3 and a square
 // 0.4732 rho_w L^3; a floating bonded block heaves at the period
-// 2 pi sqrt((m + m_a)/(rho_w g A)).
+// 2 pi sqrt((M + m_a)/k), k its hydrostatic stiffness.
 //
 // Energy: the water force does work on the ice; the energy it takes (the
 // water's kinetic energy, plus what a change of the covered area leaves in

@@ -131,42 +131,26 @@ namespace floe::particles
           }
       }
     // Across the boundaries: drop the later of two centres closer than
-    // min_distance D (a cell hash of side D), the cells' own points first,
-    // then the spilled ones where they fit.
-    const double dmin2 = grains.min_distance * grains.min_distance * D * D;
-    const int    hx = int(std::ceil((ext.x() + 2 * D) / D)) + 1, hy = int(std::ceil((ext.y() + 2 * D) / D)) + 1;
-    const int    hz = int(std::ceil((ext.z() + 2 * D) / D)) + 1;
-    std::vector<std::vector<std::size_t>> cells(std::size_t(hx) * hy * hz);
-    const auto cell = [&](const Vec3 &q, int &i, int &j, int &l) {
-      i = int(std::floor((q.x() - box.lower.x() + D) / D));
-      j = int(std::floor((q.y() - box.lower.y() + D) / D));
-      l = int(std::floor((q.z() - box.lower.z() + D) / D));
-    };
-    std::vector<Vec3> kept;
+    // min_distance D, the cells' own points first, then the spilled ones
+    // where they fit. A centre is dropped only by one that is kept, so in
+    // order: every kept centre drops its later neighbours within reach.
     x.insert(x.end(), spill.begin(), spill.end());
+    ParticleStorage points;
     for (const Vec3 &q : x)
+      points.add(q, 0.5 * D, 1.0);
+    NeighborList list(0.0); // pairs closer than D, row i holding j > i
+    list.build(points);
+    const double dmin2 = grains.min_distance * grains.min_distance * D * D;
+    std::vector<char> dropped(x.size(), 0);
+    std::vector<Vec3> kept;
+    for (std::size_t i = 0; i < x.size(); ++i)
       {
-        int i, j, l;
-        cell(q, i, j, l);
-        bool clash = false;
-        for (int dl = -1; dl <= 1 && !clash; ++dl)
-          for (int dj = -1; dj <= 1 && !clash; ++dj)
-            for (int di = -1; di <= 1 && !clash; ++di)
-              {
-                const int a = i + di, b = j + dj, e = l + dl;
-                if (a < 0 || b < 0 || e < 0 || a >= hx || b >= hy || e >= hz)
-                  continue;
-                for (const std::size_t m : cells[std::size_t(a + hx * (b + hy * e))])
-                  if ((kept[m] - q).squaredNorm() < dmin2)
-                    {
-                      clash = true;
-                      break;
-                    }
-              }
-        if (clash)
+        if (dropped[i])
           continue;
-        cells[std::size_t(i + hx * (j + hy * l))].push_back(kept.size());
-        kept.push_back(q);
+        kept.push_back(x[i]);
+        for (std::uint32_t k = list.row_begin(i); k < list.row_begin(i + 1); ++k)
+          if ((x[list.neighbor(k)] - x[i]).squaredNorm() < dmin2)
+            dropped[list.neighbor(k)] = 1;
       }
     return kept;
   }

@@ -74,6 +74,30 @@ namespace floe::test
     }
   };
 
+  /// Water displaced by the spheres (r > 0) with the still-water level at
+  /// `level`: the sum of their submerged cap volumes (m^3).
+  inline double displaced_volume(const particles::ParticleStorage &p, double level)
+  {
+    double v = 0.0;
+    for (std::size_t i = 0; i < p.n_particles(); ++i)
+      if (p.radius[i] > 0.0)
+        v += particles::submerged_cap_volume(p.radius[i], p.position[i].z(), level);
+    return v;
+  }
+
+  /// The level at which the spheres, where they are now, float: they
+  /// displace their mass / rho_w. Bisection in [lo, hi] (100 halvings; the
+  /// displaced volume grows with the level).
+  inline double floating_level(const particles::ParticleStorage &p, double rho_w, double lo, double hi)
+  {
+    double M = 0.0;
+    for (std::size_t i = 0; i < p.n_particles(); ++i)
+      M += p.mass(i);
+    for (int k = 0; k < 100; ++k)
+      (displaced_volume(p, 0.5 * (lo + hi)) < M / rho_w ? lo : hi) = 0.5 * (lo + hi);
+    return 0.5 * (lo + hi);
+  }
+
   /// The analytic walls of an open-topped tank with the inner box
   /// lower..upper (floor and four side walls, normals inwards), the
   /// analytic counterpart of particles::add_tank_boundary.

@@ -134,15 +134,7 @@ TEST(HydrostaticWater, BondedBlockFloatsAtFreeboard)
       z0.push_back(sc.p.position[i].z());
       M += sc.p.mass(i);
     }
-  auto displaced = [&](double level) {
-    double v = 0;
-    for (double z : z0)
-      v += particles::submerged_cap_volume(r, z, level);
-    return v;
-  };
-  double lo = -r, hi = (N - 1) * s + r;
-  for (int k = 0; k < 100; ++k)
-    (displaced(0.5 * (lo + hi)) < M / rho_w ? lo : hi) = 0.5 * (lo + hi);
+  const double lo = test::floating_level(sc.p, rho_w, -r, (N - 1) * s + r);
   const double top0 = (N - 1) * s + s / 2;
   const double f_exact = top0 - lo;
 

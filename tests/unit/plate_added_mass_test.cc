@@ -162,16 +162,8 @@ namespace
         x0 = std::min(x0, sc.p.position[i].x()), x1 = std::max(x1, sc.p.position[i].x());
         y0 = std::min(y0, sc.p.position[i].y()), y1 = std::max(y1, sc.p.position[i].y());
       }
-    const auto displaced = [&](double level) {
-      double v = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        v += particles::submerged_cap_volume(r, sc.p.position[i].z(), level);
-      return v;
-    };
-    double lo = -r, hi = (layers - 1) * s_layer + r;
-    for (int k = 0; k < 100; ++k)
-      (displaced(0.5 * (lo + hi)) < M / rho_w ? lo : hi) = 0.5 * (lo + hi);
-    const double level = 0.5 * (lo + hi), dz = 1e-4;
+    const double level = test::floating_level(sc.p, rho_w, -r, (layers - 1) * s_layer + r), dz = 1e-4;
+    const auto displaced = [&](double l) { return test::displaced_volume(sc.p, l); };
     const double k     = rho_w * g * (displaced(level + dz) - displaced(level - dz)) / (2 * dz);
 
     particles::HydrostaticWaterParameters w;

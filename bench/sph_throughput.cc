@@ -4,7 +4,8 @@
 //      mm, rho_SPH = 100 kg/m^3, c = 1650 m/s, h = 1.2 D, cubic spline),
 //      random velocities in [-1, 1]^3 cm/s so the densities change;
 //  (b) water: a 0.5 m cube of water at rest, dx = 12.5 mm (64,000 water
-//      particles) in a 3-layer boundary tank, Tait, c = 10 sqrt(g H), h = 1.3 dx.
+//      particles) in a 3-layer boundary tank, Tait, c = 10 sqrt(g H), h = 1.3 dx,
+//      without and with the density diffusion (delta = 0.1).
 // usage: floe_bench_sph_throughput THREADS [STEPS]
 #include "particles/hcp_lattice.h"
 #include "particles/integrator.h"
@@ -73,34 +74,39 @@ int main(int argc, char **argv)
                 "%.3f M SPH particle-steps/s (cpu/wall %.2f)\n",
                 threads, sph.n_sph(), sph.n_pairs(), steps, t, sph.n_sph() * double(steps) / t / 1e6, cpu);
   }
-  {
-    ParticleStorage p;
-    Sph             sph;
-    SphParameters   par;
-    const double    dx = 0.0125, H = 0.5, g = 9.81;
-    par.smoothing_length = 1.3 * dx;
-    par.skin             = 0.2 * dx;
-    par.eos.type         = SphEosType::tait;
-    par.eos.sound_speed  = 10 * std::sqrt(g * H);
-    par.eos.cutoff       = 0.0;
-    sph.set_parameters(par);
-    WaterBlock w;
-    w.upper   = Vec3(H, H, H);
-    w.spacing = dx;
-    w.surface = H;
-    add_water_block(p, sph, w);
-    TankBoundary tb;
-    tb.upper   = Vec3(H, H, H);
-    tb.spacing = dx;
-    tb.surface = H;
-    add_tank_boundary(p, sph, tb);
-    double cpu = 0;
-    const int n = std::max(1, steps / 4);
-    const double t = run(p, sph, Vec3(0, 0, -g), sph.cfl_time_step(std::sqrt(2 * g * H)), n, cpu);
-    std::printf("water  threads %d: %zu water + %zu boundary, %zu pairs, %d steps, %.3f s in "
-                "Sph::compute: %.3f M SPH particle-steps/s (cpu/wall %.2f)\n",
-                threads, sph.n_of(SphKind::water), sph.n_of(SphKind::boundary), sph.n_pairs(), n, t,
-                sph.n_sph() * double(n) / t / 1e6, cpu);
-  }
+  // The water twice: without and with the density diffusion (delta = 0.1,
+  // the parameter file's default), whose cost is the extra pair term.
+  for (const double delta : {0.0, 0.1})
+    {
+      ParticleStorage p;
+      Sph             sph;
+      SphParameters   par;
+      const double    dx = 0.0125, H = 0.5, g = 9.81;
+      par.smoothing_length  = 1.3 * dx;
+      par.skin              = 0.2 * dx;
+      par.eos.type          = SphEosType::tait;
+      par.eos.sound_speed   = 10 * std::sqrt(g * H);
+      par.eos.cutoff        = 0.0;
+      par.density_diffusion = delta;
+      par.gravity           = Vec3(0, 0, -g);
+      sph.set_parameters(par);
+      WaterBlock w;
+      w.upper   = Vec3(H, H, H);
+      w.spacing = dx;
+      w.surface = H;
+      add_water_block(p, sph, w);
+      TankBoundary tb;
+      tb.upper   = Vec3(H, H, H);
+      tb.spacing = dx;
+      tb.surface = H;
+      add_tank_boundary(p, sph, tb);
+      double cpu = 0;
+      const int n = std::max(1, steps / 4);
+      const double t = run(p, sph, Vec3(0, 0, -g), sph.cfl_time_step(std::sqrt(2 * g * H)), n, cpu);
+      std::printf("water  threads %d, delta %.1f: %zu water + %zu boundary, %zu pairs, %d steps, "
+                  "%.3f s in Sph::compute: %.3f M SPH particle-steps/s (cpu/wall %.2f)\n",
+                  threads, delta, sph.n_of(SphKind::water), sph.n_of(SphKind::boundary),
+                  sph.n_pairs(), n, t, sph.n_sph() * double(n) / t / 1e6, cpu);
+    }
   return 0;
 }

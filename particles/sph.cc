@@ -13,6 +13,7 @@ namespace floe::particles
     density_.resize(n, 0.0);
     pressure_.resize(n, 0.0);
     density_rate_.resize(n, 0.0);
+    diffusion_rate_.resize(n, 0.0);
     reach_.resize(n, 0.0);
   }
 
@@ -141,6 +142,10 @@ namespace floe::particles
     const double      cut2 = (Kernel::support * h) * (Kernel::support * h);
     constexpr std::uint8_t boundary = std::uint8_t(SphKind::boundary);
     constexpr std::uint8_t ds       = std::uint8_t(SphKind::ds);
+    constexpr std::uint8_t water    = std::uint8_t(SphKind::water);
+    const double c        = par_.eos.sound_speed;
+    const double diffuse  = 2.0 * par_.density_diffusion * h * c; // 2 delta h c
+    const Vec3   g_over_c2 = c > 0.0 ? Vec3(par_.gravity / (c * c)) : Vec3::Zero();
 #pragma omp parallel for schedule(dynamic, 128)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -148,7 +153,9 @@ namespace floe::particles
         if (!ki)
           continue;
         const Vec3 xi = p.position[i], vi = p.velocity[i];
-        double     drho = 0.0;
+        const double rhoi = density_[i], rho0i = rest_density_[i];
+        const bool   diffused = diffuse > 0.0 && ki == water;
+        double     drho = 0.0, diffusion = 0.0;
         for (std::uint32_t k = full_start_[i]; k < full_start_[i + 1]; ++k)
           {
             const std::uint32_t j  = full_[k];
@@ -169,11 +176,19 @@ namespace floe::particles
             if (r2 >= cut2 || r2 == 0.0)
               continue;
             const double dist = std::sqrt(r2);
+            const double dw_r = Kernel::derivative(dist, h) / dist; // W'(r)/r
+            const double Vj   = p.mass_sph[j] / density_[j];
             // drho_i/dt = rho_i sum_j V_j v_ij . grad_i W_ij
-            drho += p.mass_sph[j] / density_[j] * Kernel::derivative(dist, h) / dist *
-                    (vi - p.velocity[j]).dot(r);
+            drho += Vj * dw_r * (vi - p.velocity[j]).dot(r);
+            if (diffused && kj == water)
+              {
+                // rho^H_ji = rho0 g . (x_j - x_i) / c^2 = -rho0 g/c^2 . r
+                const double hydrostatic = -rho0i * g_over_c2.dot(r);
+                diffusion -= (density_[j] - rhoi - hydrostatic) * dw_r * Vj;
+              }
           }
-        density_rate_[i] = density_[i] * drho;
+        density_rate_[i]   = rhoi * drho;
+        diffusion_rate_[i] = diffuse * diffusion;
       }
   }
 
@@ -283,10 +298,32 @@ namespace floe::particles
           compute_density_rate<WendlandC2Kernel>(p);
         else
           compute_density_rate<CubicSplineKernel>(p);
+        diffusion_work_ = 0.0;
+        if (par_.density_diffusion > 0.0)
+          {
+            // Book the diffusion's change of the internal energy exactly:
+            // e(rho + dt (R + D)) - e(rho + dt R) per node.
+            double work = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : work)
+            for (std::size_t i = 0; i < n; ++i)
+              if (kind_[i])
+                {
+                  const double rho_r = density_[i] + dt * density_rate_[i];
+                  const double rho   = rho_r + dt * diffusion_rate_[i];
+                  if (diffusion_rate_[i] != 0.0)
+                    work -= p.mass_sph[i] * (par_.eos.internal_energy(rho, rest_density_[i]) -
+                                             par_.eos.internal_energy(rho_r, rest_density_[i]));
+                  density_[i] = rho;
+                }
+            diffusion_work_ = work;
+          }
+        else
+          {
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < n; ++i)
-          if (kind_[i])
-            density_[i] += dt * density_rate_[i];
+            for (std::size_t i = 0; i < n; ++i)
+              if (kind_[i])
+                density_[i] += dt * density_rate_[i];
+          }
       }
   }
 

@@ -71,6 +71,20 @@ namespace floe::particles
     /// paper's model. 0: off.
     double artificial_stress = 0.0;
     double particle_spacing  = 0.0; ///< dp (m), the initial spacing
+    /// delta of the density diffusion of delta-SPH between water particles
+    /// (Molteni & Colagrossi 2009), with the hydrostatic part of the
+    /// density difference taken out (Fourtakas et al. 2019) so that water
+    /// at rest stays hydrostatic:
+    ///   D_i = 2 delta h c sum_j (rho_j - rho_i - rho^H_ji) (-W'(r)/r) V_j,
+    ///   rho^H_ji = rho0 g . (x_j - x_i) / c^2.
+    /// It damps the pressure noise of the continuity density (odd-even
+    /// layers, the density creep at free-surface edges). Water-water pairs
+    /// only: the DS parts' density follows the ice lattice, and the
+    /// boundary particles' the wall's compression. Its change of the
+    /// internal energy is booked as dissipated (diffusion_work()). 0: off;
+    /// the parameter file's default (SPH/Density diffusion) is 0.1.
+    double density_diffusion = 0.0;
+    Vec3   gravity = Vec3::Zero(); ///< g (m/s^2), for rho^H of the diffusion
     double skin  = 0.0;            ///< Verlet skin of the SPH list (m)
   };
 
@@ -119,6 +133,10 @@ namespace floe::particles
     /// so that the integrator books the new-velocity half, as for the
     /// contact dashpots. Add it to the dissipated energy.
     double artificial_work_old_half() const { return artificial_old_half_; }
+    /// What the density diffusion took from the internal energy in the last
+    /// step, -sum_i m_i [e(rho_i) - e(rho_i without the diffusion)] (J); add
+    /// it to the dissipated energy. 0 when the diffusion is off.
+    double diffusion_work() const { return diffusion_work_; }
 
     /// CFL step 0.25 h / (c + v_max) (Monaghan 1992); v_max: the largest
     /// speed the flow is expected to reach (m/s).
@@ -163,11 +181,12 @@ namespace floe::particles
     bool          built_ = false;
     std::vector<std::uint8_t> kind_;
     std::vector<double> rest_density_, density_, pressure_, density_rate_, reach_;
+    std::vector<double> diffusion_rate_; ///< D_i of the density diffusion
     // Full neighbour rows (both directions), rebuilt from the half list so
     // each node sums its own pairs without write conflicts.
     std::vector<std::uint32_t> full_start_, full_;
     std::vector<std::uint32_t> fill_;
     std::size_t n_of_[4] = {0, 0, 0, 0};
-    double      dt_ = 0.0, artificial_old_half_ = 0.0;
+    double      dt_ = 0.0, artificial_old_half_ = 0.0, diffusion_work_ = 0.0;
   };
 } // namespace floe::particles

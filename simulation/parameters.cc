@@ -306,6 +306,13 @@ namespace floe::simulation
                       "epsilon |p| (W(r)/W(dp))^4, which keeps water torn at -P_C from "
                       "clumping into pairs (docs/sph.md). Water and boundary particles "
                       "only: the DS parts of the ice keep the paper's model. 0 turns it off.");
+    prm.declare_entry("Density diffusion", "0.1", Double(0, 1),
+                      "delta of delta-SPH: a diffusion of the continuity density between "
+                      "water particles (Molteni & Colagrossi 2009) without its hydrostatic "
+                      "part (Fourtakas et al. 2019), which damps the pressure noise of "
+                      "water at rest and at interfaces (docs/sph.md; a DS ice block floats "
+                      "13.6% high without it). 0 turns it off. Its work is booked as "
+                      "dissipated.");
     prm.declare_entry("Viscosity alpha", "0.1", Double(0),
                       "Monaghan artificial viscosity, linear coefficient alpha (-).");
     prm.declare_entry("Viscosity beta", "0", Double(0),
@@ -567,6 +574,7 @@ namespace floe::simulation
     c.sph.alpha           = prm.get_double("Viscosity alpha");
     c.sph.artificial_stress = prm.get_double("Artificial stress");
     c.sph.beta            = prm.get_double("Viscosity beta");
+    c.sph.density_diffusion = prm.get_double("Density diffusion");
     prm.leave_subsection();
 
     prm.enter_subsection("Water");

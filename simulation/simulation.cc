@@ -190,6 +190,7 @@ namespace floe::simulation
     sp.smoothing_length = par_.sph_smoothing_factor * spacing;
     sp.particle_spacing = par_.has("sph water") ? dx : spacing; // the water's, for the artificial stress
     sp.skin             = par_.skin_fraction * spacing;
+    sp.gravity          = gravity_; // the hydrostatic part of the density diffusion
     sph_.set_parameters(sp);
     sph_.resize(particles_.n_particles());
     if (par_.has("sph"))
@@ -407,6 +408,8 @@ namespace floe::simulation
         << report_.smoothing_length << " m; CFL step " << report_.sph_time_step << " s"
         << (par_.adaptive_sph_step ? "; adaptive: the step halves while 0.25 h/(c + v_max) "
                                      "is below it" : "");
+    if (sph_on_ && report_.n_water > 0 && par_.sph.density_diffusion > 0)
+      o << "; density diffusion delta = " << par_.sph.density_diffusion;
     if (band_.n_particles() > 0)
       o << "\n  driver: velocity band of " << band_.n_particles() << " particles within "
         << par_.band_depth << " m of the far edge"
@@ -519,7 +522,8 @@ namespace floe::simulation
           }
         else
           sph_.compute(particles_, dt_, last_step_max_);
-        dissipated_ += sph_.artificial_work_old_half(); // artificial viscosity and stress
+        // Artificial viscosity and stress, density diffusion.
+        dissipated_ += sph_.artificial_work_old_half() + sph_.diffusion_work();
       }
     if (hydrostatic_)
       {

@@ -113,6 +113,7 @@ target_link_libraries(floe_stability_drop_tests floe_simulation floe_analysis)
 
 # Water (issue 4): SPH kernels/EOS, hydrostatic model, SPH water scenes.
 floe_particle_test(floe_sph_tests unit unit/sph_test.cc)
+floe_particle_test(floe_sph_density_diffusion_tests unit unit/sph_density_diffusion_test.cc)
 floe_particle_test(floe_hydrostatic_water_tests unit unit/hydrostatic_water_test.cc)
 floe_particle_test(floe_plate_added_mass_tests unit unit/plate_added_mass_test.cc)
 # The water scenes at a coarse resolution (integration) and at twice it
@@ -123,7 +124,7 @@ floe_particle_test(floe_water_column_slow_tests slow integration/water_column_te
 floe_particle_test(floe_dam_break_slow_tests slow integration/dam_break_test.cc)
 target_compile_definitions(floe_water_column_slow_tests PRIVATE FLOE_SLOW)
 target_compile_definitions(floe_dam_break_slow_tests PRIVATE FLOE_SLOW)
-floe_particle_test(floe_floating_block_sph_tests slow integration/floating_block_sph_test.cc)
+floe_particle_test(floe_floating_block_sph_tests integration integration/floating_block_sph_test.cc)
 
 # ISO 19906 ice actions (iso/): closed-form loads, no deal.II; milliseconds.
 add_executable(floe_iso_tests unit/iso_test.cc)

@@ -49,6 +49,8 @@ namespace
     par.eos.sound_speed  = 10.0 * std::sqrt(2 * g * a);
     par.eos.cutoff       = 0.0;
     par.alpha            = 0.1;
+    // No density diffusion (cases/dam-break sets SPH/Density diffusion = 0):
+    // with delta = 0.1 the front moves by -1.6 to +1.0 points (docs/sph.md).
     par.skin             = 0.2 * dx;
     s.sph.set_parameters(par);
     const double width = 4 * dx;

@@ -14,7 +14,7 @@
 // not to capsize, wider still) - tens of thousands of water particles. This
 // test floats a light block (rho_DEM 300 + rho_SPH 100, the paper's DS
 // SPH density) whose freeboard is 0.70 h = 2.3 dx. Water dx = D = 50 mm,
-// one h = 1.2 D, Tait with c = 10 sqrt(g H_water), alpha = 0.1. The water
+// one h = 1.2 D, Tait with c = 10 sqrt(g H_water), alpha = 0.1, delta = 0.1. The water
 // level is the mean top of the water columns at least 2h away from the
 // block. FLOE_FLOAT_T=seconds and FLOE_FLOAT_N=spheres across (6) change
 // the run; FLOE_FLOAT_DIAG=1 prints the water's vertical pressure force on
@@ -50,6 +50,8 @@ namespace
     par.eos.sound_speed  = 10.0 * std::sqrt(g * H);
     par.eos.cutoff       = 0.0;
     par.alpha            = 0.1;
+    par.density_diffusion = 0.1; // delta-SPH, the parameter file's default
+    par.gravity           = Vec3(0, 0, -g);
     par.skin             = 0.2 * D;
     sc.sph.set_parameters(par);
 
@@ -252,14 +254,13 @@ namespace
   }
 } // namespace
 
-// NOT MET, so disabled (run it with --gtest_also_run_disabled_tests): after
-// 6 s the block has settled (ice speed 1.2 mm/s); its freeboard averaged
-// over the last 1.8 s is 0.1305 m (0.1251-0.1342 m over the window) against
-// Archimedes' 0.1149 m (+13.6%). The water reaches the block (no gap: the top
-// water particles under it sit closer than the touching distance), so the
-// DS-water pair forces over-support it; giving the DS parts the water's
-// pressure (Adami 2012) made it +19%. See docs/sph.md.
-TEST(FloatingBlockSph, DISABLED_FreeboardInSphWater)
+// After 6 s the block has settled; its freeboard averaged over the last
+// 1.8 s is within 5% of Archimedes' with the density diffusion of delta-SPH
+// (delta = 0.1, the parameter file's default). Without it the block floated
+// 13.6% high: the continuity density under the block carried an odd-even
+// over-pressure in the first water layer that the diffusion takes out
+// (docs/sph.md, "Floating DS ice block").
+TEST(FloatingBlockSph, FreeboardInSphWater)
 {
   const FloatResult r = run_floating(300.0, std::getenv("FLOE_FLOAT_T") ? std::atof(std::getenv("FLOE_FLOAT_T")) : 6.0,
                                      std::getenv("FLOE_FLOAT_N") ? std::atoi(std::getenv("FLOE_FLOAT_N")) : 6);

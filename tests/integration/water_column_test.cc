@@ -6,13 +6,17 @@
 // Weakly compressible SPH with the numerical sound speed c = 10 sqrt(g H)
 // (Monaghan 1994: density errors ~ (v/c)^2 < 1%, the standard choice for
 // free-surface water; the paper's c = 1650 m/s would only shrink the step),
-// Tait EOS, cubic spline, h = 1.3 dx, alpha = 0.1, 3 boundary layers.
+// Tait EOS, cubic spline, h = 1.3 dx, alpha = 0.1, density diffusion
+// delta = 0.1 (the parameter file's default), 3 boundary layers.
 // Non-slow: H = 0.3 m, dx = 25 mm (12 layers of 6 x 6). Slow: dx = 12.5 mm.
 //
 // The same column in a tank of analytic walls (floor and four side walls,
 // contact::WaterWallLaw, no boundary particles) with the same bounds: the
-// issue's second solid boundary treatment. Disabled: it does not pass yet
-// (docs/sph.md, "Analytic walls": a slow instability at the top of the
+// issue's second solid boundary treatment. Disabled: it does not pass yet.
+// With the density diffusion its pressure is hydrostatic (1.005) and it is
+// at rest for 9.2 s, but particles inside the column start moving from
+// 6.7 s and reach 1.6% of sqrt(g H) by 10 s (docs/sph.md, "Analytic
+// walls"; without the diffusion it went unstable at the top of the
 // vertical edges from ~1.7 s). Run it with --gtest_also_run_disabled_tests.
 #include "water_support.h"
 
@@ -46,6 +50,8 @@ namespace
     par.eos.sound_speed  = 10.0 * std::sqrt(g * H);
     par.eos.cutoff       = 0.0;
     par.alpha            = 0.1;
+    par.density_diffusion = 0.1; // delta-SPH, the parameter file's default
+    par.gravity           = Vec3(0, 0, -g);
     par.skin             = 0.2 * dx;
     s.sph.set_parameters(par);
     particles::WaterBlock w;
@@ -93,8 +99,18 @@ namespace
                   pmin = std::min(pmin, s.sph.pressure(i));
                   pmax = std::max(pmax, s.sph.pressure(i));
                 }
-            std::printf("t %.3f vmax %.5f zmax %.4f p %.1f %.1f\n", s.time,
-                        test::max_speed(s.p, particles::water_material), zmax, pmin, pmax);
+            std::size_t imax = 0; // the fastest water particle
+            double      v2   = 0;
+            for (std::size_t i = 0; i < s.p.n_particles(); ++i)
+              if (s.p.material_id[i] == particles::water_material && s.p.velocity[i].squaredNorm() > v2)
+                {
+                  v2   = s.p.velocity[i].squaredNorm();
+                  imax = i;
+                }
+            std::printf("t %.3f vmax %.5f zmax %.4f p %.1f %.1f at %.3f %.3f %.3f rho %.2f p %.1f\n", s.time,
+                        test::max_speed(s.p, particles::water_material), zmax, pmin, pmax,
+                        s.p.position[imax].x(), s.p.position[imax].y(), s.p.position[imax].z(),
+                        s.sph.density(imax), s.sph.pressure(imax));
           }
         r.max_speed = std::max(r.max_speed, test::max_speed(s.p, particles::water_material));
         if (s.time > t_end - 1.0)

@@ -58,7 +58,7 @@ namespace floe::test
       else if (use_sph)
         sph.compute(p, dt, last_step_max);
       if (use_sph)
-        dissipated += sph.artificial_work_old_half();
+        dissipated += sph.artificial_work_old_half() + sph.diffusion_work();
       if (hydrostatic)
         hydrostatic->compute(p, gravity);
       if (plate)

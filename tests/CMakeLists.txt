@@ -13,9 +13,14 @@ function(floe_particle_test name label)
   # deal.II empties CMAKE_CXX_FLAGS_RELEASE; the templated pair loops are
   # instantiated here, so compile them as the engine is compiled.
   target_compile_options(${name} PRIVATE ${FLOE_FAST_FLAGS})
+  # FLOE_PARTICLE_TEST_TIMEOUT (s), set around a call, for the long ones.
+  set(timeout 300)
+  if(DEFINED FLOE_PARTICLE_TEST_TIMEOUT)
+    set(timeout ${FLOE_PARTICLE_TEST_TIMEOUT})
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${label}" ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300)
+    PROPERTIES LABELS "${label}" ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${timeout})
 endfunction()
 
 # Tests of simulation/ (parameters, Simulation): deal.II through
@@ -124,7 +129,11 @@ floe_particle_test(floe_water_column_slow_tests slow integration/water_column_te
 floe_particle_test(floe_dam_break_slow_tests slow integration/dam_break_test.cc)
 target_compile_definitions(floe_water_column_slow_tests PRIVATE FLOE_SLOW)
 target_compile_definitions(floe_dam_break_slow_tests PRIVATE FLOE_SLOW)
+# The floating block in SPH water: 6 s of a 4,000-node tank, ~3 min on one
+# core here.
+set(FLOE_PARTICLE_TEST_TIMEOUT 900)
 floe_particle_test(floe_floating_block_sph_tests integration integration/floating_block_sph_test.cc)
+unset(FLOE_PARTICLE_TEST_TIMEOUT)
 
 # ISO 19906 ice actions (iso/): closed-form loads, no deal.II; milliseconds.
 add_executable(floe_iso_tests unit/iso_test.cc)

@@ -298,32 +298,22 @@ namespace floe::particles
           compute_density_rate<WendlandC2Kernel>(p);
         else
           compute_density_rate<CubicSplineKernel>(p);
-        diffusion_work_ = 0.0;
-        if (par_.density_diffusion > 0.0)
-          {
-            // Book the diffusion's change of the internal energy exactly:
-            // e(rho + dt (R + D)) - e(rho + dt R) per node.
-            double work = 0.0;
+        // rho += dt (R + D). The diffusion's change of the internal energy is
+        // booked exactly, e(rho + dt (R + D)) - e(rho + dt R) per node; D is 0
+        // everywhere when the diffusion is off, and nothing is evaluated.
+        double work = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : work)
-            for (std::size_t i = 0; i < n; ++i)
-              if (kind_[i])
-                {
-                  const double rho_r = density_[i] + dt * density_rate_[i];
-                  const double rho   = rho_r + dt * diffusion_rate_[i];
-                  if (diffusion_rate_[i] != 0.0)
-                    work -= p.mass_sph[i] * (par_.eos.internal_energy(rho, rest_density_[i]) -
-                                             par_.eos.internal_energy(rho_r, rest_density_[i]));
-                  density_[i] = rho;
-                }
-            diffusion_work_ = work;
-          }
-        else
-          {
-#pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i)
-              if (kind_[i])
-                density_[i] += dt * density_rate_[i];
-          }
+        for (std::size_t i = 0; i < n; ++i)
+          if (kind_[i])
+            {
+              const double rho_r = density_[i] + dt * density_rate_[i];
+              const double rho   = rho_r + dt * diffusion_rate_[i];
+              if (diffusion_rate_[i] != 0.0)
+                work -= p.mass_sph[i] * (par_.eos.internal_energy(rho, rest_density_[i]) -
+                                         par_.eos.internal_energy(rho_r, rest_density_[i]));
+              density_[i] = rho;
+            }
+        diffusion_work_ = work;
       }
   }
 

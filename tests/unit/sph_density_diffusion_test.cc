@@ -117,12 +117,6 @@ TEST(SphDensityDiffusion, EnergyLedgerClosesWhileItSmooths)
   std::uniform_real_distribution<double> noise(-5.0, 5.0);
   for (std::size_t i = 0; i < s.p.n_particles(); ++i)
     s.sph.set_density(i, 1000.0 + noise(rng));
-  auto kinetic = [&]() {
-    double e = 0.0;
-    for (std::size_t i = 0; i < s.p.n_particles(); ++i)
-      e += 0.5 * s.p.mass(i) * s.p.velocity[i].squaredNorm();
-    return e;
-  };
   const double e0 = s.sph.internal_energy(s.p);
   double diffusion = 0.0;
   for (int k = 0; k < 300; ++k)
@@ -130,7 +124,7 @@ TEST(SphDensityDiffusion, EnergyLedgerClosesWhileItSmooths)
       s.water_step();
       diffusion += s.sph.diffusion_work();
     }
-  const double total = kinetic() + s.sph.internal_energy(s.p) + s.dissipated;
+  const double total = s.p.kinetic_energy() + s.sph.internal_energy(s.p) + s.dissipated;
   test::report("rough cube: (kinetic + internal + dissipated) / initial", total / e0, 1.0);
   test::report("rough cube: diffusion's share of the initial energy", diffusion / e0, 0.0);
   EXPECT_GT(diffusion, 0.05 * e0);

@@ -37,6 +37,28 @@
 // the intervals are 2.53, 1.34 and 0.57 s, and 4 cm sideways there are
 // only three failures (docs/validation.md, "The periodic-load test").
 // Run with --gtest_also_run_disabled_tests.
+//
+// The failure statistics over six further placements (the second test).
+// After the first failure the sequence is chaotic: a 5 cm shift, or a small
+// change of the model, moves every later failure (docs/validation.md). The
+// period of a chaotic but regular failure is then a property of its
+// statistics, as a field record's is, not of one run. This test's
+// criterion was written down and committed before any of its runs was made
+// (docs/validation.md, "The failure statistics over placements"), on six
+// placements never run before: the case's shifted by (dx, dy) = (-3, 0),
+// (-1, 0), (+1, 0), (+3, 0), (0, -2) and (0, +2) cm, each at 1 m/s for 8 s.
+// Pooled over the six runs (a periodic failure gives three intervals a run,
+// 18 in all):
+//  - at least 12 intervals between failures (two thirds of 18);
+//  - periodic failures: at least two thirds of the intervals within 50% of
+//    L_b / v (the first test's bound for a failure neither missed nor
+//    doubled);
+//  - the median interval within 30% of L_b / v (the tolerance);
+//  - a periodic load: the peak of the six runs' mean power spectrum (each
+//    run's Hann-windowed amplitude spectrum from its first contact, on one
+//    grid from 0.3 to 5 Hz in steps of 1/28 Hz, squared and averaged) within
+//    30% of L_b / v.
+// Label 'slow': about 80 minutes on one core.
 #include "lab_support.h"
 #include "test_support.h"
 
@@ -46,7 +68,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 using namespace floe::test;
@@ -84,6 +108,7 @@ namespace
     double front = 0;
     floe::analysis::FailureSequence failures;
     double load_period = 0; ///< from the load's spectrum (s)
+    std::vector<double> time, load; ///< the load along the drift (N)
   };
 
   RampRun run_ramp(double v, double end_time, double reach, const std::string &position)
@@ -126,18 +151,37 @@ namespace
     lo.start_time = c.field.analysis_start;
     lo.smoothing_window = c.field.smoothing_window;
     r.load_period = floe::analysis::analyse_load(s.column("time"), load, lo).period_from_spectrum;
+    r.time = s.column("time");
+    r.load = std::move(load);
     return r;
   }
 
-  void expect_period_follows_breaking_length(double v, double end_time)
+  /// The strip's breaking length L_b (m) on hydrostatic water, from its
+  /// measured flexural rigidity.
+  double strip_breaking_length()
   {
     const double D_f = strip_flexural_rigidity();
     const double rho_w = 1025, g = 9.81; // the case's water and gravity
     const double L_c = std::pow(D_f / (rho_w * g), 0.25);
     const double L_b = M_PI / (2.0 * std::sqrt(2.0)) * L_c;
-    const double T_b = L_b / v;
     report("strip flexural rigidity EI/b (N m)", D_f, 0);
     report("breaking length L_b (m)", L_b, 0);
+    return L_b;
+  }
+
+  std::string failure_list(const floe::analysis::FailureSequence &f)
+  {
+    std::ostringstream events;
+    for (const auto &e : f.events)
+      events << "  t = " << e.start << " s: " << e.bonds << " bonds, " << e.median_distance
+             << " m ahead of the toe\n";
+    return events.str();
+  }
+
+  void expect_period_follows_breaking_length(double v, double end_time)
+  {
+    const double L_b = strip_breaking_length();
+    const double T_b = L_b / v;
 
     // The case's placement, 5 cm forward, 4 cm sideways.
     for (const std::string position : {"-19.55, 0.24, -0.2", "-19.50, 0.24, -0.2",
@@ -147,11 +191,7 @@ namespace
         const RampRun r = run_ramp(v, end_time, 2.0 * L_b, position);
         EXPECT_NEAR(r.front, 0.0, 1e-9) << "the ramp's toe is at x = 0";
         const auto &f = r.failures;
-        std::ostringstream events;
-        for (const auto &e : f.events)
-          events << "  t = " << e.start << " s: " << e.bonds << " bonds, " << e.median_distance
-                 << " m ahead of the toe\n";
-        SCOPED_TRACE("failures:\n" + events.str());
+        SCOPED_TRACE("failures:\n" + failure_list(f));
         EXPECT_GE(f.events.size(), 4u) << "fewer than four bending failures in " << end_time << " s";
         for (const double dt : f.intervals)
           EXPECT_NEAR(dt / T_b, 1.0, 0.5) << "interval " << dt << " s against L_b/v = " << T_b << " s";
@@ -161,9 +201,75 @@ namespace
         EXPECT_NEAR(r.load_period / T_b, 1.0, 0.3);
       }
   }
+
+  /// The pre-registered criterion of the header's second test (its numbers
+  /// are fixed there and in docs/validation.md; do not tune them to a run).
+  void expect_failure_statistics_follow_breaking_length()
+  {
+    const double v = 1.0, end_time = 8.0;
+    const double T_b = strip_breaking_length() / v;
+    const double f0 = 0.3, df = 1.0 / 28.0, f1 = 5.0;
+    const std::size_t bins = std::size_t(std::lround((f1 - f0) / df)) + 1;
+
+    std::vector<double> intervals, mean_power(bins, 0.0), frequency;
+    const std::vector<std::string> positions = {"-19.58, 0.24, -0.2", "-19.56, 0.24, -0.2",
+                                                "-19.54, 0.24, -0.2", "-19.52, 0.24, -0.2",
+                                                "-19.55, 0.22, -0.2", "-19.55, 0.26, -0.2"};
+    for (const std::string &position : positions)
+      {
+        const RampRun r = run_ramp(v, end_time, 2.0 * T_b * v, position);
+        std::cout << "[ placement ] Specimen/Position = " << position << ", failures:\n"
+                  << failure_list(r.failures);
+        EXPECT_NEAR(r.front, 0.0, 1e-9) << "the ramp's toe is at x = 0";
+        intervals.insert(intervals.end(), r.failures.intervals.begin(), r.failures.intervals.end());
+
+        // The power spectrum from the first contact, on the common grid.
+        std::size_t k0 = 0;
+        while (k0 < r.load.size() && r.load[k0] == 0.0)
+          ++k0;
+        ASSERT_LT(k0 + 3, r.load.size()) << "the strip never loads the ramp";
+        const std::vector<double> t(r.time.begin() + long(k0), r.time.end());
+        const std::vector<double> load(r.load.begin() + long(k0), r.load.end());
+        std::vector<double> amplitude;
+        floe::analysis::amplitude_spectrum(t, load, f0, f1, bins, frequency, amplitude);
+        for (std::size_t k = 0; k < bins; ++k)
+          mean_power[k] += amplitude[k] * amplitude[k] / double(positions.size());
+      }
+
+    std::ostringstream all;
+    for (const double dt : intervals)
+      all << " " << dt;
+    std::cout << "[ pooled    ] " << intervals.size() << " intervals (s):" << all.str() << "\n";
+    ASSERT_GE(intervals.size(), 12u) << "fewer than 12 intervals between failures in six runs";
+
+    std::size_t regular = 0;
+    for (const double dt : intervals)
+      regular += std::abs(dt / T_b - 1.0) <= 0.5 ? 1 : 0;
+    report("intervals within 50% of L_b/v (fraction)", double(regular) / double(intervals.size()),
+           2.0 / 3.0);
+    EXPECT_GE(3 * regular, 2 * intervals.size())
+      << "fewer than two thirds of the intervals are within 50% of L_b/v = " << T_b << " s";
+
+    std::vector<double> sorted = intervals;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    report("median interval (s)", median, T_b);
+    EXPECT_NEAR(median / T_b, 1.0, 0.3);
+
+    const auto peak = std::max_element(mean_power.begin(), mean_power.end());
+    const double spectral_period = 1.0 / frequency[std::size_t(peak - mean_power.begin())];
+    report("period of the mean power spectrum's peak (s)", spectral_period, T_b);
+    EXPECT_NEAR(spectral_period / T_b, 1.0, 0.3);
+  }
 } // namespace
 
 TEST(RampFailurePeriod, DISABLED_StripBreaksOncePerBreakingLengthAtOneMetrePerSecond)
 {
   expect_period_follows_breaking_length(1.0, 8.0);
+}
+
+TEST(RampFailurePeriod, FailureStatisticsOverSixPlacementsFollowTheBreakingLength)
+{
+  expect_failure_statistics_follow_breaking_length();
 }

@@ -107,10 +107,14 @@ floe_structure_test(floe_structure_beam_tests integration 600
 floe_structure_test(floe_bad_input_tests stability 300 stability/bad_input_test.cc)
 target_link_libraries(floe_bad_input_tests floe_simulation)
 # The periodic bending failure on a ramp against the breaking length
-# measured by a virtual bending test (cases/ramp-tall at three placements;
-# about 40 minutes on one core, so 'slow'; DISABLED: not met).
-floe_structure_test(floe_ramp_period_tests slow 3600 integration/ramp_failure_period_test.cc)
+# measured by a virtual bending test (cases/ramp-tall at three placements,
+# about 40 minutes on one core, DISABLED: not met; and the pre-registered
+# failure statistics over six more placements, two runs at a time).
+floe_structure_test(floe_ramp_period_tests slow 7200 integration/ramp_failure_period_test.cc)
 target_link_libraries(floe_ramp_period_tests floe_simulation floe_analysis)
+# The statistics test runs its placements as `floe run` processes.
+target_compile_definitions(floe_ramp_period_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
+add_dependencies(floe_ramp_period_tests floe)
 # Particles coupled to the structure (contact/surface_coupling.h).
 floe_structure_test(floe_coupling_tests integration 600 integration/coupling_test.cc)
 target_link_libraries(floe_coupling_tests floe_simulation floe_contact floe_analysis)

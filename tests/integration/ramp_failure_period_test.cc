@@ -58,7 +58,7 @@
 //    run's Hann-windowed amplitude spectrum from its first contact, on one
 //    grid from 0.3 to 5 Hz in steps of 1/28 Hz, squared and averaged) within
 //    30% of L_b / v.
-// Label 'slow': about 80 minutes on one core.
+// Label 'slow': about 40 minutes, two runs at a time (FLOE_TEST_JOBS).
 #include "lab_support.h"
 #include "test_support.h"
 
@@ -68,9 +68,17 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 using namespace floe::test;
@@ -111,25 +119,21 @@ namespace
     std::vector<double> time, load; ///< the load along the drift (N)
   };
 
-  RampRun run_ramp(double v, double end_time, double reach, const std::string &position)
+  Overrides ramp_overrides(double v, double end_time, double reach, const std::string &position)
   {
-    TempDir dir("ramp-period");
     std::ostringstream velocity, end;
     velocity << v << ", 0, 0";
     end << end_time;
-    CaseParameters c = quiet_case(ramp_case,
-                                  {{"Loading/Pusher velocity", velocity.str()},
-                                   {"Time/End time", end.str()},
-                                   {"Specimen/Position", position},
-                                   {"Field reference/Failure reach", std::to_string(reach)}},
-                                  dir);
-    c.structure.mesh_directory = dir.path();
-    std::ostringstream info;
-    Simulation sim(c, info);
-    sim.setup();
-    sim.run();
+    return {{"Loading/Pusher velocity", velocity.str()},
+            {"Time/End time", end.str()},
+            {"Specimen/Position", position},
+            {"Field reference/Failure reach", std::to_string(reach)}};
+  }
 
-    const floe::analysis::SeriesFile s(dir.path() + "/series.h5");
+  /// The failures and the load along the drift of a finished run of case `c`.
+  RampRun analyse_ramp_run(const CaseParameters &c, const std::string &directory)
+  {
+    const floe::analysis::SeriesFile s(directory + "/series.h5");
     RampRun r;
     r.front = s.result("structure_front", std::nan(""));
     floe::analysis::FailureEventOptions o;
@@ -154,6 +158,91 @@ namespace
     r.time = s.column("time");
     r.load = std::move(load);
     return r;
+  }
+
+  RampRun run_ramp(double v, double end_time, double reach, const std::string &position)
+  {
+    TempDir dir("ramp-period");
+    CaseParameters c = quiet_case(ramp_case, ramp_overrides(v, end_time, reach, position), dir);
+    c.structure.mesh_directory = dir.path();
+    std::ostringstream info;
+    Simulation sim(c, info);
+    sim.setup();
+    sim.run();
+    return analyse_ramp_run(c, dir.path());
+  }
+
+  /// The runs at `positions`, each a `floe run` of one thread, FLOE_TEST_JOBS
+  /// (default 2) at a time: the placements are independent, and separate
+  /// processes keep each run's arithmetic that of the committed binary.
+  std::vector<RampRun> run_ramps_in_parallel(double v, double end_time, double reach,
+                                             const std::vector<std::string> &positions)
+  {
+    const char *jobs_env = std::getenv("FLOE_TEST_JOBS");
+    const std::size_t jobs = jobs_env ? std::max(1, std::atoi(jobs_env)) : 2;
+    std::vector<std::unique_ptr<TempDir>> dirs;
+    std::vector<CaseParameters> cases;
+    std::vector<std::vector<std::string>> args;
+    for (std::size_t k = 0; k < positions.size(); ++k)
+      {
+        dirs.push_back(std::make_unique<TempDir>("ramp-statistics-" + std::to_string(k)));
+        Overrides o = ramp_overrides(v, end_time, reach, positions[k]);
+        o.push_back({"Output/Directory", dirs.back()->path()});
+        o.push_back({"Output/Progress", "false"});
+        o.push_back({"Output/Snapshot interval", "0"});
+        cases.push_back(read_case(ramp_case, o));
+        std::vector<std::string> a{"run", ramp_case, "--threads", "1"};
+        for (const auto &[key, value] : o)
+          {
+            a.push_back("--set");
+            a.push_back(key + "=" + value);
+          }
+        args.push_back(std::move(a));
+      }
+
+    std::map<pid_t, std::size_t> running;
+    std::size_t next = 0;
+    while (next < positions.size() || !running.empty())
+      {
+        while (next < positions.size() && running.size() < jobs)
+          {
+            const std::string log = dirs[next]->path() + "/floe.log";
+            const pid_t pid = ::fork();
+            if (pid == 0)
+              {
+                const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+                ::dup2(fd, 1);
+                ::dup2(fd, 2);
+                std::vector<char *> argv{const_cast<char *>(FLOE_BINARY)};
+                for (auto &a : args[next])
+                  argv.push_back(a.data());
+                argv.push_back(nullptr);
+                ::execv(FLOE_BINARY, argv.data());
+                ::_exit(127);
+              }
+            running[pid] = next++;
+          }
+        int status = 0;
+        const pid_t done = ::wait(&status);
+        if (done < 0)
+          break;
+        const std::size_t k = running.at(done);
+        running.erase(done);
+        const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        if (!ok)
+          {
+            std::ifstream in(dirs[k]->path() + "/floe.log");
+            std::stringstream text;
+            text << in.rdbuf();
+            ADD_FAILURE() << "the run at Specimen/Position = " << positions[k] << " failed:\n"
+                          << text.str();
+          }
+      }
+
+    std::vector<RampRun> runs;
+    for (std::size_t k = 0; k < positions.size(); ++k)
+      runs.push_back(analyse_ramp_run(cases[k], dirs[k]->path()));
+    return runs;
   }
 
   /// The strip's breaking length L_b (m) on hydrostatic water, from its
@@ -215,10 +304,13 @@ namespace
     const std::vector<std::string> positions = {"-19.58, 0.24, -0.2", "-19.56, 0.24, -0.2",
                                                 "-19.54, 0.24, -0.2", "-19.52, 0.24, -0.2",
                                                 "-19.55, 0.22, -0.2", "-19.55, 0.26, -0.2"};
-    for (const std::string &position : positions)
+    const std::vector<RampRun> runs = run_ramps_in_parallel(v, end_time, 2.0 * T_b * v, positions);
+    for (std::size_t p = 0; p < positions.size(); ++p)
       {
-        const RampRun r = run_ramp(v, end_time, 2.0 * T_b * v, position);
-        std::cout << "[ placement ] Specimen/Position = " << position << ", failures:\n"
+        const RampRun &r = runs[p];
+        const std::string &position = positions[p];
+        std::cout << "[ placement ] Specimen/Position = " << position
+                  << ", load spectrum's period " << r.load_period << " s, failures:\n"
                   << failure_list(r.failures);
         EXPECT_NEAR(r.front, 0.0, 1e-9) << "the ramp's toe is at x = 0";
         intervals.insert(intervals.end(), r.failures.intervals.begin(), r.failures.intervals.end());
@@ -257,6 +349,9 @@ namespace
     report("median interval (s)", median, T_b);
     EXPECT_NEAR(median / T_b, 1.0, 0.3);
 
+    std::cout << "[ spectrum  ] frequency (Hz), mean power (N^2):\n";
+    for (std::size_t k = 0; k < bins; ++k)
+      std::cout << "  " << frequency[k] << ", " << mean_power[k] << "\n";
     const auto peak = std::max_element(mean_power.begin(), mean_power.end());
     const double spectral_period = 1.0 / frequency[std::size_t(peak - mean_power.begin())];
     report("period of the mean power spectrum's peak (s)", spectral_period, T_b);

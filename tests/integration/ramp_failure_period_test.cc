@@ -58,7 +58,12 @@
 //    run's Hann-windowed amplitude spectrum from its first contact, on one
 //    grid from 0.3 to 5 Hz in steps of 1/28 Hz, squared and averaged) within
 //    30% of L_b / v.
-// Label 'slow': about 40 minutes, two runs at a time (FLOE_TEST_JOBS).
+// The same criterion at 0.75 m/s (the third test, also written before its
+// runs): four of those placements, (-3, 0), (+3, 0), (0, -2) and (0, +2) cm,
+// 12 s each; at least 8 intervals (two thirds of 4 x 3); the spectrum's grid
+// from 0.2 Hz (5 s, beyond 1.3 L_b / v) in steps of 1/44 Hz.
+// Label 'slow': about 40 minutes for each statistics test, two runs at a
+// time (FLOE_TEST_JOBS).
 #include "lab_support.h"
 #include "test_support.h"
 
@@ -293,17 +298,23 @@ namespace
 
   /// The pre-registered criterion of the header's second test (its numbers
   /// are fixed there and in docs/validation.md; do not tune them to a run).
-  void expect_failure_statistics_follow_breaking_length()
+  struct StatisticsPlan
   {
-    const double v = 1.0, end_time = 8.0;
+    double v = 0, end_time = 0;         ///< drift (m/s) and record (s)
+    std::vector<std::string> positions; ///< Specimen/Position of each run
+    std::size_t min_intervals = 0;      ///< two thirds of what a periodic failure gives
+    double f0 = 0, df = 0;              ///< the spectrum's grid (Hz), up to 5 Hz
+  };
+
+  void expect_failure_statistics_follow_breaking_length(const StatisticsPlan &plan)
+  {
+    const double v = plan.v, end_time = plan.end_time;
     const double T_b = strip_breaking_length() / v;
-    const double f0 = 0.3, df = 1.0 / 28.0, f1 = 5.0;
+    const double f0 = plan.f0, df = plan.df, f1 = 5.0;
     const std::size_t bins = std::size_t(std::lround((f1 - f0) / df)) + 1;
 
     std::vector<double> intervals, mean_power(bins, 0.0), frequency;
-    const std::vector<std::string> positions = {"-19.58, 0.24, -0.2", "-19.56, 0.24, -0.2",
-                                                "-19.54, 0.24, -0.2", "-19.52, 0.24, -0.2",
-                                                "-19.55, 0.22, -0.2", "-19.55, 0.26, -0.2"};
+    const std::vector<std::string> &positions = plan.positions;
     const std::vector<RampRun> runs = run_ramps_in_parallel(v, end_time, 2.0 * T_b * v, positions);
     for (std::size_t p = 0; p < positions.size(); ++p)
       {
@@ -332,7 +343,9 @@ namespace
     for (const double dt : intervals)
       all << " " << dt;
     std::cout << "[ pooled    ] " << intervals.size() << " intervals (s):" << all.str() << "\n";
-    ASSERT_GE(intervals.size(), 12u) << "fewer than 12 intervals between failures in six runs";
+    ASSERT_GE(intervals.size(), plan.min_intervals)
+      << "fewer than " << plan.min_intervals << " intervals between failures in "
+      << positions.size() << " runs";
 
     std::size_t regular = 0;
     for (const double dt : intervals)
@@ -366,5 +379,27 @@ TEST(RampFailurePeriod, DISABLED_StripBreaksOncePerBreakingLengthAtOneMetrePerSe
 
 TEST(RampFailurePeriod, FailureStatisticsOverSixPlacementsFollowTheBreakingLength)
 {
-  expect_failure_statistics_follow_breaking_length();
+  // 1 m/s, 8 s: failures from about 0.9 s every 2.3 s, three intervals a run.
+  expect_failure_statistics_follow_breaking_length(
+    {1.0,
+     8.0,
+     {"-19.58, 0.24, -0.2", "-19.56, 0.24, -0.2", "-19.54, 0.24, -0.2", "-19.52, 0.24, -0.2",
+      "-19.55, 0.22, -0.2", "-19.55, 0.26, -0.2"},
+     12,
+     0.3,
+     1.0 / 28.0});
+}
+
+TEST(RampFailurePeriod, FailureStatisticsAtThreeQuartersOfAMetrePerSecond)
+{
+  // 0.75 m/s, 12 s: failures from about 1.1 s every 3.1 s, three intervals a
+  // run; the spectrum's grid reaches 5 s (beyond 1.3 L_b/v = 4.0 s) in steps
+  // of a quarter of 1/(11 s).
+  expect_failure_statistics_follow_breaking_length({0.75,
+                                                    12.0,
+                                                    {"-19.58, 0.24, -0.2", "-19.52, 0.24, -0.2",
+                                                     "-19.55, 0.22, -0.2", "-19.55, 0.26, -0.2"},
+                                                    8,
+                                                    0.2,
+                                                    1.0 / 44.0});
 }

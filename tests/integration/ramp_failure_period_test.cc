@@ -64,6 +64,7 @@
 // from 0.2 Hz (5 s, beyond 1.3 L_b / v) in steps of 1/44 Hz.
 // Label 'slow': about 40 minutes for each statistics test, two runs at a
 // time (FLOE_TEST_JOBS).
+#include "floe_process.h"
 #include "lab_support.h"
 #include "test_support.h"
 
@@ -73,14 +74,11 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -211,20 +209,8 @@ namespace
       {
         while (next < positions.size() && running.size() < jobs)
           {
-            const std::string log = dirs[next]->path() + "/floe.log";
-            const pid_t pid = ::fork();
-            if (pid == 0)
-              {
-                const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-                ::dup2(fd, 1);
-                ::dup2(fd, 2);
-                std::vector<char *> argv{const_cast<char *>(FLOE_BINARY)};
-                for (auto &a : args[next])
-                  argv.push_back(a.data());
-                argv.push_back(nullptr);
-                ::execv(FLOE_BINARY, argv.data());
-                ::_exit(127);
-              }
+            const pid_t pid =
+              spawn_floe(args[next], dirs[next]->path() + "/floe.log", dirs[next]->path());
             running[pid] = next++;
           }
         int status = 0;
@@ -236,11 +222,8 @@ namespace
         const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
         if (!ok)
           {
-            std::ifstream in(dirs[k]->path() + "/floe.log");
-            std::stringstream text;
-            text << in.rdbuf();
             ADD_FAILURE() << "the run at Specimen/Position = " << positions[k] << " failed:\n"
-                          << text.str();
+                          << read_text(dirs[k]->path() + "/floe.log");
           }
       }
 

@@ -7,6 +7,7 @@
 // results), curve.csv / ice_load.csv and the ParaView records. A truncated
 // checkpoint, one of another case and a missing one are refused before the
 // run; a checkpoint write that fails leaves the last one in place.
+#include "floe_process.h"
 #include "simulation/checkpoint.h"
 #include "simulation/input_error.h"
 #include "simulation/parameters.h"
@@ -34,6 +35,8 @@ namespace
 {
   namespace fs = std::filesystem;
   using floe::simulation::InputError;
+  using floe::test::read_text;
+  using floe::test::spawn_floe;
 
   const std::string source_dir = FLOE_SOURCE_DIR;
 
@@ -56,35 +59,6 @@ namespace
   private:
     fs::path path_;
   };
-
-  /// Start `floe args...` with stdout and stderr into log; returns its pid.
-  pid_t spawn_floe(const std::vector<std::string> &args, const fs::path &log, const fs::path &cwd)
-  {
-    const pid_t pid = ::fork();
-    if (pid == 0)
-      {
-        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        ::dup2(fd, 1);
-        ::dup2(fd, 2);
-        if (::chdir(cwd.c_str()) != 0)
-          ::_exit(126);
-        std::vector<char *> argv{const_cast<char *>(FLOE_BINARY)};
-        for (const auto &a : args)
-          argv.push_back(const_cast<char *>(a.c_str()));
-        argv.push_back(nullptr);
-        ::execv(FLOE_BINARY, argv.data());
-        ::_exit(127);
-      }
-    return pid;
-  }
-
-  std::string read_text(const fs::path &file)
-  {
-    std::ifstream     in(file);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  }
 
   /// Run floe to its end; returns the exit code (its log on failure).
   int run_floe(const std::vector<std::string> &args, const fs::path &log, const fs::path &cwd)

@@ -230,6 +230,20 @@ namespace
     std::vector<RampRun> runs;
     for (std::size_t k = 0; k < positions.size(); ++k)
       runs.push_back(analyse_ramp_run(cases[k], dirs[k]->path()));
+
+    // FLOE_TEST_KEEP_RUNS=DIR keeps each run's output (series.h5, its CSV,
+    // the log) under DIR/v<speed>-<k> for plots; the analysis is unchanged.
+    if (const char *keep = std::getenv("FLOE_TEST_KEEP_RUNS"))
+      for (std::size_t k = 0; k < positions.size(); ++k)
+        {
+          std::ostringstream name;
+          name << "v" << v << "-" << k;
+          const fs::path target = fs::path(keep) / name.str();
+          fs::remove_all(target);
+          fs::create_directories(target);
+          fs::copy(dirs[k]->path(), target, fs::copy_options::recursive);
+          std::cout << "[ kept      ] " << positions[k] << " -> " << target.string() << "\n";
+        }
     return runs;
   }
 

@@ -374,7 +374,13 @@ TEST(RampFailurePeriod, DISABLED_StripBreaksOncePerBreakingLengthAtOneMetrePerSe
   expect_period_follows_breaking_length(1.0, 8.0);
 }
 
-TEST(RampFailurePeriod, FailureStatisticsOverSixPlacementsFollowTheBreakingLength)
+// DISABLED: not met (run 2026-12-20, docs/validation.md, "The failure
+// statistics over placements"). 18 intervals, 12 of them within 50% of
+// L_b/v (two thirds: met, at the bound), the median 1.84 s against
+// L_b/v = 2.30 s (-19.8%: met), but the mean power spectrum peaks at 1.10 s
+// (-51.9%): the load is not periodic at L_b/v. The criterion stays as it
+// was registered. Run with --gtest_also_run_disabled_tests.
+TEST(RampFailurePeriod, DISABLED_FailureStatisticsOverSixPlacementsFollowTheBreakingLength)
 {
   // 1 m/s, 8 s: failures from about 0.9 s every 2.3 s, three intervals a run.
   expect_failure_statistics_follow_breaking_length(

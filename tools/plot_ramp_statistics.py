@@ -66,7 +66,9 @@ def parse_blocks(text):
 def plot_block(b, path):
     T_b = b["T_b"]
     if T_b is None:
-        sys.exit(f"{b['name']}: the log has no 'median interval' line (run with FLOE_TEST_VERBOSE=1)")
+        print(f"{b['name']}: skipped, the log has no 'median interval' line (the test did not"
+              " finish, or ran without FLOE_TEST_VERBOSE=1)", file=sys.stderr)
+        return
     fig, (ax_t, ax_h, ax_s) = plt.subplots(1, 3, figsize=(15, 4.2))
 
     for row, (position, times) in enumerate(b["placements"]):

@@ -12,7 +12,11 @@ it, OUTPUT_PREFIX-<test>.png shows
   - the placements' mean power spectrum of the load against period, with
     L_b/v and its 30% band.
 L_b/v is the one the test printed (from its virtual bending test), not a
-number of this script's."""
+number of this script's. If the test ran with FLOE_TEST_KEEP_RUNS and the
+kept folders it names are still there, OUTPUT_PREFIX-<test>-loads.png
+shows each placement's load along the drift (the sum of the contact
+groups' Fx in series.h5, as the test takes it) with its failures marked."""
+import os
 import re
 import sys
 
@@ -29,7 +33,7 @@ def parse_blocks(text):
         name = chunk.splitlines()[0].strip()
         if "FailureStatistics" not in name:
             continue
-        b = {"name": name.split(".")[-1], "placements": [], "intervals": [],
+        b = {"name": name.split(".")[-1], "placements": [], "intervals": [], "kept": [],
              "frequency": [], "power": [], "T_b": None, "passed": "[       OK ]" in chunk}
         lines = chunk.splitlines()
         k = 0
@@ -44,6 +48,9 @@ def parse_blocks(text):
                     k += 1
                 b["placements"].append((m.group(1), times))
                 continue
+            m = re.match(r"\[ kept      \] .* -> (.*)$", line)
+            if m:
+                b["kept"].append(m.group(1).strip())
             m = re.match(r"\[ pooled    \] \d+ intervals \(s\):(.*)", line)
             if m:
                 b["intervals"] = [float(x) for x in m.group(1).split()]
@@ -114,6 +121,30 @@ def plot_block(b, path):
     print(path)
 
 
+def plot_loads(b, path):
+    """Each kept run's load along the drift, its failures marked."""
+    if not b["kept"] or not all(os.path.exists(os.path.join(d, "series.h5")) for d in b["kept"]):
+        return
+    import h5py
+
+    n = len(b["kept"])
+    fig, axes = plt.subplots(n, 1, figsize=(12, 1.9 * n), sharex=True, squeeze=False)
+    for ax, directory, (position, times) in zip(axes[:, 0], b["kept"], b["placements"]):
+        with h5py.File(os.path.join(directory, "series.h5"), "r") as h:
+            series = h["series"]
+            t = series["time"][()]
+            load = sum(series[k][()] for k in series.keys() if k.endswith("_Fx"))
+        ax.plot(t, load / 1e3, lw=0.5, color="C0")
+        for f in times:
+            ax.axvline(f, color="C3", lw=0.8)
+        ax.set_ylabel("Fx (kN)")
+        ax.set_title(f"Specimen/Position = {position} (red: the strip's failures)", fontsize=8)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=70)
+    print(path)
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -123,6 +154,8 @@ def main():
         sys.exit(f"{sys.argv[1]}: no statistics test in this log")
     for b in blocks:
         plot_block(b, f"{sys.argv[2]}-{b['name']}.png")
+        if b["T_b"] is not None:
+            plot_loads(b, f"{sys.argv[2]}-{b['name']}-loads.png")
 
 
 if __name__ == "__main__":

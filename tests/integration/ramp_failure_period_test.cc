@@ -62,8 +62,9 @@
 // runs): four of those placements, (-3, 0), (+3, 0), (0, -2) and (0, +2) cm,
 // 12 s each; at least 8 intervals (two thirds of 4 x 3); the spectrum's grid
 // from 0.2 Hz (5 s, beyond 1.3 L_b / v) in steps of 1/44 Hz.
-// Label 'slow': about 40 minutes for each statistics test, two runs at a
-// time (FLOE_TEST_JOBS).
+// Label 'slow': 73 minutes for the 1 m/s test on a 2-core machine, two runs
+// at a time (FLOE_TEST_JOBS), each 8 s run 23-24 minutes; about 75 minutes
+// for the 0.75 m/s one.
 #include "floe_process.h"
 #include "lab_support.h"
 #include "test_support.h"

@@ -22,6 +22,7 @@ import sys
 
 from plot_common import matplotlib, plt
 import matplotlib.ticker  # noqa: E402,F401  (the spectrum's period axis)
+from plot_ice_load import load_history
 
 import numpy as np
 
@@ -125,16 +126,11 @@ def plot_loads(b, path):
     """Each kept run's load along the drift, its failures marked."""
     if not b["kept"] or not all(os.path.exists(os.path.join(d, "series.h5")) for d in b["kept"]):
         return
-    import h5py
-
     n = len(b["kept"])
     fig, axes = plt.subplots(n, 1, figsize=(12, 1.9 * n), sharex=True, squeeze=False)
     for ax, directory, (position, times) in zip(axes[:, 0], b["kept"], b["placements"]):
-        with h5py.File(os.path.join(directory, "series.h5"), "r") as h:
-            series = h["series"]
-            t = series["time"][()]
-            load = sum(series[k][()] for k in series.keys() if k.endswith("_Fx"))
-        ax.plot(t, load / 1e3, lw=0.5, color="C0")
+        t, load_kN, _, _ = load_history(directory, {})  # along +x, the ramp's drift
+        ax.plot(t, load_kN, lw=0.5, color="C0")
         for f in times:
             ax.axvline(f, color="C3", lw=0.8)
         ax.set_ylabel("Fx (kN)")

@@ -9,12 +9,11 @@ usage: ramp_spectrum_sensitivity.py TEST_LOG [F0 DF]
 TEST_LOG is a statistics test's log run with FLOE_TEST_VERBOSE=1 and
 FLOE_TEST_KEEP_RUNS (the kept folders must still be there); F0 and DF are
 the test's grid (default 0.3 Hz and 1/28 Hz, the 1 m/s test's), up to 5 Hz."""
-import os
 import sys
 
+from plot_ice_load import load_history
 from plot_ramp_statistics import parse_blocks
 
-import h5py
 import numpy as np
 
 
@@ -42,10 +41,7 @@ def main():
         T_b = b["T_b"]
         runs = []
         for directory in b["kept"]:
-            with h5py.File(os.path.join(directory, "series.h5"), "r") as h:
-                s = h["series"]
-                t = s["time"][()]
-                load = sum(s[k][()] for k in s.keys() if k.endswith("_Fx"))
+            t, load, _, _ = load_history(directory, {})  # kN along +x, the ramp's drift
             k0 = int(np.argmax(load != 0))
             runs.append((t[k0:], load[k0:]))
         print(f"{b['name']}: L_b/v = {T_b:.3f} s")
@@ -62,7 +58,7 @@ def main():
 
         variants = [("the load as recorded (the test's)", lambda t, load: load)]
         variants += [(f"moving mean over {w} s", moving_mean(w)) for w in (0.01, 0.05, 0.1, 0.2)]
-        variants += [(f"clipped at {c:.0f} kN", lambda t, load, c=c: np.minimum(load, c * 1e3))
+        variants += [(f"clipped at {c:.0f} kN", lambda t, load, c=c: np.minimum(load, c))
                      for c in (20, 30, 50)]
         for name, transform in variants:
             p = mean_power(transform)

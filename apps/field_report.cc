@@ -92,8 +92,19 @@ namespace floe::apps
 
     const auto &groups = c.structure.contact_groups;
     const std::vector<double> &t = s.column("time");
-    const auto fx = sum_columns(s, groups, "_Fx"), fy = sum_columns(s, groups, "_Fy"),
-               fz = sum_columns(s, groups, "_Fz");
+    // Field reference/Load record: the sampled force or its interval mean.
+    const bool interval_mean = c.field.load_record == "interval mean";
+    if (interval_mean)
+      for (const auto &g : groups)
+        if (!s.has(g + "_Fx_mean"))
+          throw std::runtime_error(
+            r.series_file + ": no column '" + g + "_Fx_mean' (the ice load's interval mean), " +
+            "which Field reference/Load record = interval mean in " + c.file +
+            " needs: the run was made by a floe that did not record it; rerun the case, or " +
+            "set Load record = sample");
+    const auto fx = sum_columns(s, groups, interval_mean ? "_Fx_mean" : "_Fx"),
+               fy = sum_columns(s, groups, interval_mean ? "_Fy_mean" : "_Fy"),
+               fz = sum_columns(s, groups, interval_mean ? "_Fz_mean" : "_Fz");
     const auto mx = sum_columns(s, groups, "_Mx"), my = sum_columns(s, groups, "_My"),
                mz = sum_columns(s, groups, "_Mz");
     std::vector<double> along(t.size());
@@ -222,7 +233,9 @@ namespace floe::apps
     const double P = c.field.measured_maximum_load, T = c.field.measured_period;
     out << std::setprecision(4) << "ice load on " << c.structure.contact_groups.size()
         << " contact group(s), along the drift, t = " << h.start << " .. " << h.end << " s ("
-        << h.peaks.size() << " load peaks):\n";
+        << h.peaks.size() << " load peaks; "
+        << (c.field.load_record == "interval mean" ? "mean over each" : "sampled every")
+        << " series interval):\n";
     const auto row = [&](const std::string &what, double value, const std::string &unit,
                          double ref) {
       out << "  " << std::left << std::setw(26) << what << std::right << std::setw(10) << value
@@ -322,6 +335,7 @@ namespace floe::apps
       .add("drift", std::vector<std::string>{std::to_string(r.drift[0]), std::to_string(r.drift[1]),
                                              std::to_string(r.drift[2])})
       .add("series", r.series_file)
+      .add("load_record", c.field.load_record)
       .add("start_s", h.start)
       .add("end_s", h.end)
       .add("max_load_N", h.maximum)

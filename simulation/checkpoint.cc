@@ -333,6 +333,8 @@ namespace floe::simulation
     w.put("simulation/load", load_);
     w.put("simulation/lateral", lateral_);
     w.put("simulation/peak_load", peak_load_);
+    w.put("simulation/load_impulse", load_impulse_);
+    w.put("simulation/load_impulse_time", load_impulse_time_);
     w.put_count("simulation/events_written", events_written_);
 
     // Particles: all per-node arrays but force and torque, which every step
@@ -443,6 +445,8 @@ namespace floe::simulation
     r.get("simulation/load", load_, disp_.size());
     r.get("simulation/lateral", lateral_, disp_.size());
     peak_load_      = r.get_double("simulation/peak_load");
+    r.get("simulation/load_impulse", load_impulse_, load_impulse_.size());
+    load_impulse_time_ = r.get_double("simulation/load_impulse_time");
     events_written_ = r.get_count("simulation/events_written");
 
     auto &p = particles_;

@@ -125,6 +125,15 @@ namespace floe::simulation
     prm.declare_entry("Analysis start", "-1", Double(),
                       "Time (s) from which the ice load is analysed (maximum, peaks, "
                       "period); negative: from the first contact.");
+    prm.declare_entry("Load record", "sample", Selection("sample|interval mean"),
+                      "Which record of the ice load is analysed. sample: the force of "
+                      "the step on which each Series interval ends (columns <group>_Fx, "
+                      "...); an impact shorter than the interval is caught only when a "
+                      "sample falls in it. interval mean: the impulse over each interval "
+                      "divided by its length (<group>_Fx_mean, ...), so every impact "
+                      "counts with its impulse and the maximum is that of the interval "
+                      "means (the moment stays sampled); series.h5 files written before "
+                      "floe recorded these columns do not have them.");
     prm.declare_entry("Smoothing window", "0.1", Double(0),
                       "Moving-average window (s) before picking the load peaks; it removes "
                       "single-particle chatter, not the failure cycles.");
@@ -712,6 +721,7 @@ namespace floe::simulation
     c.field.crushing_coefficient = prm.get_double("Crushing coefficient");
     c.field.analysis_start = prm.get_double("Analysis start");
     c.field.smoothing_window = prm.get_double("Smoothing window");
+    c.field.load_record = prm.get("Load record");
     c.field.failure_event_bonds = std::size_t(prm.get_integer("Failure event bonds"));
     c.field.failure_event_gap = prm.get_double("Failure event gap");
     c.field.failure_reach = prm.get_double("Failure reach");

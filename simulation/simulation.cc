@@ -280,6 +280,7 @@ namespace floe::simulation
     for (const std::string &g : par_.structure.contact_groups)
       couplings_.push_back(std::make_unique<contact::SurfaceCoupling>(
         structure_->surface(g), par_.skin_fraction * par_.diameter));
+    load_impulse_.assign(couplings_.size(), particles::Vec3::Zero());
     // Ice that starts inside the structure would be shot out by the stiff
     // penalty (f_s = 152): refuse overlaps beyond 1% of D before the run.
     particles::ParticleStorage probe = particles_;
@@ -310,6 +311,12 @@ namespace floe::simulation
           c->begin_step(time_);
         c->particle_substep(particles_, wall_law_, time_, dt_, &e);
       }
+    // The impulse since the last series sample, for the load's interval
+    // mean (record): the sampled force is one step's out of every
+    // Series interval / dt, which aliases impacts shorter than the interval.
+    for (std::size_t k = 0; k < couplings_.size(); ++k)
+      load_impulse_[k] += dt_ * couplings_[k]->force();
+    load_impulse_time_ += dt_;
   }
 
   void Simulation::choose_time_step()
@@ -689,15 +696,22 @@ namespace floe::simulation
         const Vec3 o(par_.moment_point[0], par_.moment_point[1], par_.moment_point[2]);
         if (out_->ice_load_csv.is_open())
           out_->ice_load_csv << std::setprecision(10) << time_;
-        for (const auto &c : couplings_)
+        // Then its mean over the interval since the last sample (impulse /
+        // time; the step's force on the first sample, before any step).
+        for (std::size_t k = 0; k < couplings_.size(); ++k)
           {
+            const auto &c = couplings_[k];
             const Vec3 f = c->force(), m = c->moment_about(o);
+            const Vec3 mean = load_impulse_time_ > 0 ? Vec3(load_impulse_[k] / load_impulse_time_) : f;
             row.insert(row.end(), {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(),
-                                   double(c->contact().n_contacts())});
+                                   double(c->contact().n_contacts()), mean.x(), mean.y(), mean.z()});
             if (out_->ice_load_csv.is_open())
               out_->ice_load_csv << ',' << f.x() << ',' << f.y() << ',' << f.z() << ',' << m.x()
-                                 << ',' << m.y() << ',' << m.z();
+                                 << ',' << m.y() << ',' << m.z() << ',' << mean.x() << ','
+                                 << mean.y() << ',' << mean.z();
+            load_impulse_[k].setZero();
           }
+        load_impulse_time_ = 0.0;
         if (out_->ice_load_csv.is_open())
           out_->ice_load_csv << '\n';
         row.insert(row.end(), {e.structure, e.structure_damped});
@@ -921,13 +935,19 @@ namespace floe::simulation
               }
             columns.push_back(c->name() + "_contacts");
             units.push_back("-");
+            for (const char *q : {"_Fx_mean", "_Fy_mean", "_Fz_mean"})
+              {
+                columns.push_back(c->name() + q);
+                units.push_back("N");
+              }
           }
         if (par_.ice_load_csv && !restart_) // a restart continues the file
           {
             out_->ice_load_csv.open(par_.output_directory + "/ice_load.csv");
             out_->ice_load_csv << "time_s";
             for (const auto &c : couplings_)
-              for (const char *q : {"_Fx_N", "_Fy_N", "_Fz_N", "_Mx_Nm", "_My_Nm", "_Mz_Nm"})
+              for (const char *q : {"_Fx_N", "_Fy_N", "_Fz_N", "_Mx_Nm", "_My_Nm", "_Mz_Nm",
+                                    "_Fx_mean_N", "_Fy_mean_N", "_Fz_mean_N"})
                 out_->ice_load_csv << ',' << c->name() << q;
             out_->ice_load_csv << '\n';
           }

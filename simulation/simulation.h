@@ -206,6 +206,10 @@ namespace floe::simulation
     std::unique_ptr<Restart> restart_; ///< set by restore_checkpoint()
     std::vector<double> disp_, load_, lateral_;
     double peak_load_ = 0.0;
+    // Each contact group's ice impulse (N s) over load_impulse_time_ (s),
+    // the time since the last series sample: its interval-mean load.
+    std::vector<particles::Vec3> load_impulse_;
+    double load_impulse_time_ = 0.0;
     std::size_t events_written_ = 0;
   };
 } // namespace floe::simulation

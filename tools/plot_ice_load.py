@@ -15,16 +15,19 @@ from plot_common import output_dir_and_title, plt  # noqa: E402
 
 
 def load_history(d, analysis):
-    """Time and the summed ice load along the drift (kN), vertical (kN)."""
+    """Time and the summed ice load along the drift (kN), vertical (kN): the
+    record the analysis used (Field reference/Load record: the sampled
+    force, or its mean over each series interval)."""
     import h5py
 
+    mean = "_mean" if analysis.get("load_record") == "interval mean" else ""
     with h5py.File(os.path.join(d, "series.h5"), "r") as h:
         s = h["series"]
         t = s["time"][()]
         groups = sorted({k[:-3] for k in s.keys() if k.endswith("_Fx")})
-        fx = sum(s[g + "_Fx"][()] for g in groups)
-        fy = sum(s[g + "_Fy"][()] for g in groups)
-        fz = sum(s[g + "_Fz"][()] for g in groups)
+        fx = sum(s[g + "_Fx" + mean][()] for g in groups)
+        fy = sum(s[g + "_Fy" + mean][()] for g in groups)
+        fz = sum(s[g + "_Fz" + mean][()] for g in groups)
     drift = [float(x) for x in analysis.get("drift", [1.0, 0.0, 0.0])]
     along = (fx * drift[0] + fy * drift[1] + fz * drift[2]) / 1e3
     return t, along, fz / 1e3, groups

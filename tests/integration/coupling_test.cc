@@ -11,6 +11,8 @@
 //  - A sphere against the JZ20-2 cone mesh (meshes/jz20-2-cone.geo, degree
 //    2): the contact force is normal to the cone within 0.5 degrees.
 //  - Ice placed inside the structure is refused before the run.
+//  - The ice load's interval mean (series <group>_Fz_mean) integrates to
+//    the momentum the ice gave the structure (Newton's third law).
 #include "analysis/series_file.h"
 #include "contact/surface_coupling.h"
 #include "particles/integrator.h"
@@ -322,4 +324,53 @@ TEST(Coupling, ElasticRunWritesTheMonitorsStaticCompliance)
   floe::test::structure_report("cantilever tip compliance along the drift (m/N)", horizontal, expected);
   EXPECT_NEAR(horizontal / expected, 1.0, 0.02);
   EXPECT_NEAR(vertical / expected, -1.0, 0.02);
+}
+
+// The load's interval mean keeps every impulse (Field reference/Load
+// record = interval mean): cases/block-on-cantilever, the bonded ice block
+// dropped 5 mm onto the beam, recorded every 10 ms, far coarser than its
+// impacts. Gravity and the beam's surface are the only external forces on
+// the block (its bonds and contacts are pairs), so by Newton's second and
+// third laws the impulse of the ice on the beam over the run is
+// J_z = -(P_z(T) - P_z(0) - M g_z T), from the block's momentum at the end
+// (at rest at the start). The time integral of the recorded interval means,
+// sum of F_mean (t_k - t_{k-1}), must give it to round-off (1e-9 of M g T):
+// the record is the impulse divided by the interval, whatever the sampling
+// phase. The sampled force's integral is reported beside it: with a
+// 10 ms interval it catches the impacts only by chance.
+TEST(Coupling, IntervalMeanIceLoadCarriesTheBlocksMomentum)
+{
+  const floe::test::TempDir dir("interval-mean");
+  const auto c = floe::test::quiet_case(FLOE_SOURCE_DIR "/cases/block-on-cantilever/case.prm",
+                                      {{"Time/End time", "0.08"},
+                                       {"Output/Series interval", "0.01"}},
+                                      dir);
+  std::ostringstream info;
+  floe::simulation::Simulation sim(c, info);
+  sim.setup();
+  sim.run();
+
+  const auto &p = sim.particles();
+  double M = 0.0, P_z = 0.0;
+  for (std::size_t i = 0; i < sim.n_ice(); ++i)
+    {
+      M += p.mass(i);
+      P_z += p.mass(i) * p.velocity[i].z();
+    }
+  const double T = sim.time(), g_z = -9.81;
+  const double expected = -(P_z - M * g_z * T);
+
+  const floe::analysis::SeriesFile s(dir.path() + "/series.h5");
+  const auto &t = s.column("time");
+  const auto &mean = s.column("sides_Fz_mean"), &sampled = s.column("sides_Fz");
+  double J_mean = 0.0, J_sampled = 0.0;
+  for (std::size_t k = 1; k < t.size(); ++k)
+    {
+      J_mean += mean[k] * (t[k] - t[k - 1]);
+      J_sampled += sampled[k] * (t[k] - t[k - 1]);
+    }
+  floe::test::structure_report("impulse on the beam from the interval means (N s)", J_mean, expected);
+  floe::test::structure_report("impulse on the beam from the 10 ms samples (N s)", J_sampled, expected);
+  ASSERT_LT(expected, -0.5 * M * 9.81 * T) << "the block did not land on the beam";
+  EXPECT_NEAR(J_mean, expected, 1e-9 * M * 9.81 * T);
 }

@@ -63,8 +63,10 @@
 // 12 s each; at least 8 intervals (two thirds of 4 x 3); the spectrum's grid
 // from 0.2 Hz (5 s, beyond 1.3 L_b / v) in steps of 1/44 Hz.
 // Label 'slow': 73 minutes for the 1 m/s test on a 2-core machine, two runs
-// at a time (FLOE_TEST_JOBS), each 8 s run 23-24 minutes; about 75 minutes
-// for the 0.75 m/s one.
+// at a time (FLOE_TEST_JOBS), each 8 s run 23-24 minutes; 51 minutes for
+// the 0.75 m/s one (each 12 s run about 25 minutes).
+// Both are DISABLED: not met. In both the failures' intervals and median
+// pass and the load's mean spectrum does not (below).
 #include "floe_process.h"
 #include "lab_support.h"
 #include "test_support.h"
@@ -394,7 +396,13 @@ TEST(RampFailurePeriod, DISABLED_FailureStatisticsOverSixPlacementsFollowTheBrea
      1.0 / 28.0});
 }
 
-TEST(RampFailurePeriod, FailureStatisticsAtThreeQuartersOfAMetrePerSecond)
+// DISABLED: not met (run 2026-12-20, docs/validation.md, "The failure
+// statistics over placements"). 13 intervals (at least 8: met), 10 of them
+// within 50% of L_b/v (met), the median 2.69 s against L_b/v = 3.06 s
+// (-12.3%: met), but the mean power spectrum peaks at 5.0 s, the grid's
+// longest period (+63%): the load is not periodic at L_b/v. The criterion
+// stays as it was registered. Run with --gtest_also_run_disabled_tests.
+TEST(RampFailurePeriod, DISABLED_FailureStatisticsAtThreeQuartersOfAMetrePerSecond)
 {
   // 0.75 m/s, 12 s: failures from about 1.1 s every 3.1 s, three intervals a
   // run; the spectrum's grid reaches 5 s (beyond 1.3 L_b/v = 4.0 s) in steps

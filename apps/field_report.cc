@@ -16,7 +16,7 @@ namespace floe::apps
   namespace
   {
     std::vector<double> sum_columns(const analysis::SeriesFile &s,
-                                    const std::vector<std::string> &groups, const char *suffix)
+                                    const std::vector<std::string> &groups, const std::string &suffix)
     {
       std::vector<double> total;
       for (const auto &g : groups)
@@ -93,8 +93,8 @@ namespace floe::apps
     const auto &groups = c.structure.contact_groups;
     const std::vector<double> &t = s.column("time");
     // Field reference/Load record: the sampled force or its interval mean.
-    const bool interval_mean = c.field.load_record == "interval mean";
-    if (interval_mean)
+    const std::string mean = c.field.load_record == "interval mean" ? "_mean" : "";
+    if (!mean.empty())
       for (const auto &g : groups)
         if (!s.has(g + "_Fx_mean"))
           throw std::runtime_error(
@@ -102,9 +102,8 @@ namespace floe::apps
             "which Field reference/Load record = interval mean in " + c.file +
             " needs: the run was made by a floe that did not record it; rerun the case, or " +
             "set Load record = sample");
-    const auto fx = sum_columns(s, groups, interval_mean ? "_Fx_mean" : "_Fx"),
-               fy = sum_columns(s, groups, interval_mean ? "_Fy_mean" : "_Fy"),
-               fz = sum_columns(s, groups, interval_mean ? "_Fz_mean" : "_Fz");
+    const auto fx = sum_columns(s, groups, "_Fx" + mean), fy = sum_columns(s, groups, "_Fy" + mean),
+               fz = sum_columns(s, groups, "_Fz" + mean);
     const auto mx = sum_columns(s, groups, "_Mx"), my = sum_columns(s, groups, "_My"),
                mz = sum_columns(s, groups, "_Mz");
     std::vector<double> along(t.size());

@@ -2,7 +2,9 @@
 """Plot a `floe study` (what accuracy costs in time): maximum ice load and
 period against the varied value, with the measurement and its +-25% band,
 and the wall time of each run; from DIR/study.csv, written to DIR/study.png.
-Usage: plot_study.py STUDY_DIR [--title T]"""
+Usage: plot_study.py STUDY_DIR [--title T] [--labels "A;B;..."]
+--labels names the values on the axis (one per run, in the study's order),
+for values too long to read there, such as lists of Scene/Effects."""
 import csv
 import os
 import sys
@@ -28,6 +30,11 @@ def main():
     x = list(range(len(rows)))
     labels = [f"{float(r['diameter_m']) * 1e3:.1f} mm" if by_diameter
               else (r["value"] if len(r["value"]) <= 16 else r["value"][:14] + "..") for r in rows]
+    if "--labels" in sys.argv:
+        labels = [s.strip() for s in sys.argv[sys.argv.index("--labels") + 1].split(";")]
+        if len(labels) != len(rows):
+            sys.exit(f"plot_study: --labels gives {len(labels)} names for the {len(rows)} runs "
+                     f"of {path}; give one per run, separated by ';'")
     P = float(rows[0]["measured_max_load_N"]) / 1e3
     T = float(rows[0]["measured_period_s"])
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=120)

@@ -54,6 +54,11 @@ namespace floe::analysis
     /// the window is too short for the band.
     double period_from_spectrum = 0;
     std::vector<double> frequency, amplitude; ///< one-sided amplitude spectrum (Hz, N)
+
+    /// Whether the load has a period to report: at least three peaks, so at
+    /// least two intervals. One interval repeats nothing; the field summary
+    /// then says "not periodic" and the study table leaves the periods out.
+    bool periodic() const { return peaks.size() >= 3; }
   };
 
   /// Centred moving average: the mean of the samples within +-window/2 of

@@ -248,7 +248,7 @@ namespace floe::apps
     if (!h.peaks.empty())
       row("mean of the peaks", h.mean_peak / 1e3, "kN", 0);
     row("time average", h.mean / 1e3, "kN", 0);
-    if (h.peaks.size() >= 3)
+    if (h.periodic())
       {
         row("period from the peaks", h.period_from_peaks, "s", T);
         row("period from the spectrum", h.period_from_spectrum, "s", T);

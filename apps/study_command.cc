@@ -129,8 +129,13 @@ namespace floe::apps
            << r.layers << " | " << r.particles << " | " << r.steps << " | " << std::fixed
            << std::setprecision(0) << r.wall << std::defaultfloat << std::setprecision(4) << " | "
            << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | " << h.mean_peak / 1e3
-           << " | " << h.period_from_peaks << " | " << h.period_from_spectrum << " | "
-           << (h.period_from_peaks > 0 ? relative_error(h.period_from_peaks, T) : "-") << " |\n";
+           << " | ";
+        // As the run's summary: no period from fewer than three peaks.
+        if (h.periodic())
+          md << h.period_from_peaks << " | " << h.period_from_spectrum << " | "
+             << relative_error(h.period_from_peaks, T) << " |\n";
+        else
+          md << "not periodic (" << h.peaks.size() << " peaks) | - | - |\n";
       }
     std::ofstream(o.directory + "/study.md") << md.str();
     std::cout << "\n" << md.str() << "\nwritten: " << o.directory << "/study.csv, "

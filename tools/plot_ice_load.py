@@ -78,7 +78,9 @@ def main():
                    label=f"ISO 19906 crushing {a['iso_crushing_N'] / 1e3:.0f} kN")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("ice load (kN)")
-    periods = f"period {a['period_peaks_s']:.2f} s (peaks), {a['period_spectrum_s']:.2f} s (spectrum)"
+    # As the run's summary: no period from fewer than three load peaks.
+    periods = (f"period {a['period_peaks_s']:.2f} s (peaks), {a['period_spectrum_s']:.2f} s (spectrum)"
+               if len(a["peaks"]) >= 3 else f"not periodic ({len(a['peaks'])} load peaks)")
     ax.set_title(title or f"{os.path.basename(os.path.normpath(d))}: {periods}", fontsize=10)
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)

@@ -46,8 +46,16 @@ def main():
         ax.axhspan(0.75 * P, 1.25 * P, color="k", alpha=0.08, label="+-25%")
     ax.set_ylabel("ice load (kN)")
     ax = axes[1]
-    ax.plot(x, [float(r["period_peaks_s"]) for r in rows], "o-", label="floe, peaks")
-    ax.plot(x, [float(r["period_spectrum_s"]) for r in rows], "s--", label="floe, spectrum")
+    # As the runs' summaries: no period from fewer than three load peaks.
+    periodic = [int(r["peaks"]) >= 3 for r in rows]
+    ax.plot(x, [float(r["period_peaks_s"]) if p else float("nan") for r, p in zip(rows, periodic)],
+            "o-", label="floe, peaks")
+    ax.plot(x, [float(r["period_spectrum_s"]) if p else float("nan") for r, p in zip(rows, periodic)],
+            "s--", label="floe, spectrum")
+    for k, (r, p) in enumerate(zip(rows, periodic)):
+        if not p:
+            ax.text(k, 0.15 * T if T > 0 else 0.3, f"not periodic\n({r['peaks']} peaks)",
+                    ha="center", fontsize=7)
     if T > 0:
         ax.axhline(T, color="k", ls="--", label=f"measured {T:.2f} s")
         ax.axhspan(0.75 * T, 1.25 * T, color="k", alpha=0.08, label="+-25%")

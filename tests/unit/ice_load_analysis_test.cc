@@ -91,6 +91,27 @@ TEST(IceLoadAnalysis, SawtoothLoadTrainWithChatter)
   EXPECT_NEAR(a.mean_peak, mean_top + 15e3, 10e3);
 }
 
+TEST(IceLoadAnalysis, APeriodNeedsThreePeaks)
+{
+  // Two failure cycles give one interval, which repeats nothing: not
+  // periodic, though the median interval is defined. Three cycles give two
+  // equal intervals: periodic, with the cycle's period.
+  const double period = 2.43;
+  LoadAnalysisOptions o;
+  o.start_time = 0;
+  for (std::size_t cycles : {2u, 3u})
+    {
+      const auto t = times(1e-3, double(cycles) * period - 1e-3);
+      std::vector<double> f;
+      for (double ti : t)
+        f.push_back(sawtooth(ti, period, {150e3}));
+      const LoadAnalysis a = analyse_load(t, f, o);
+      ASSERT_EQ(a.peaks.size(), cycles);
+      EXPECT_EQ(a.periodic(), cycles >= 3) << cycles << " cycles";
+      EXPECT_NEAR(a.period_from_peaks, period, 0.01 * period);
+    }
+}
+
 TEST(IceLoadAnalysis, UnevenSamplingAndStartAtFirstLoad)
 {
   // Samples at irregular spacing (0.5 to 1.5 ms), no load for the first

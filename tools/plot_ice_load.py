@@ -11,7 +11,7 @@ import json
 import os
 import sys
 
-from plot_common import output_dir_and_title, plt  # noqa: E402
+from plot_common import output_dir_and_title, periodic, plt  # noqa: E402
 
 
 def load_history(d, analysis):
@@ -78,9 +78,8 @@ def main():
                    label=f"ISO 19906 crushing {a['iso_crushing_N'] / 1e3:.0f} kN")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("ice load (kN)")
-    # As the run's summary: no period from fewer than three load peaks.
     periods = (f"period {a['period_peaks_s']:.2f} s (peaks), {a['period_spectrum_s']:.2f} s (spectrum)"
-               if len(a["peaks"]) >= 3 else f"not periodic ({len(a['peaks'])} load peaks)")
+               if periodic(len(peaks)) else f"not periodic ({len(peaks)} load peaks)")
     ax.set_title(title or f"{os.path.basename(os.path.normpath(d))}: {periods}", fontsize=10)
     ax.legend(fontsize=7, loc="upper left")
     ax.grid(alpha=0.3)

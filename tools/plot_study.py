@@ -9,7 +9,7 @@ import csv
 import os
 import sys
 
-from plot_common import output_dir_and_title, plt  # noqa: E402
+from plot_common import output_dir_and_title, periodic, plt  # noqa: E402
 
 
 def main():
@@ -46,13 +46,12 @@ def main():
         ax.axhspan(0.75 * P, 1.25 * P, color="k", alpha=0.08, label="+-25%")
     ax.set_ylabel("ice load (kN)")
     ax = axes[1]
-    # As the runs' summaries: no period from fewer than three load peaks.
-    periodic = [int(r["peaks"]) >= 3 for r in rows]
-    ax.plot(x, [float(r["period_peaks_s"]) if p else float("nan") for r, p in zip(rows, periodic)],
+    has_period = [periodic(r["peaks"]) for r in rows]
+    ax.plot(x, [float(r["period_peaks_s"]) if p else float("nan") for r, p in zip(rows, has_period)],
             "o-", label="floe, peaks")
-    ax.plot(x, [float(r["period_spectrum_s"]) if p else float("nan") for r, p in zip(rows, periodic)],
+    ax.plot(x, [float(r["period_spectrum_s"]) if p else float("nan") for r, p in zip(rows, has_period)],
             "s--", label="floe, spectrum")
-    for k, (r, p) in enumerate(zip(rows, periodic)):
+    for k, (r, p) in enumerate(zip(rows, has_period)):
         if not p:
             ax.text(k, 0.15 * T if T > 0 else 0.3, f"not periodic\n({r['peaks']} peaks)",
                     ha="center", fontsize=7)

@@ -70,6 +70,8 @@ function(floe_calibration_test name label threads timeout)
 endfunction()
 floe_calibration_test(floe_calibration_fit_tests unit 1 120 unit/calibration_fit_test.cc)
 floe_calibration_test(floe_calibration_slow_tests slow 2 7200 integration/calibration_slow_test.cc)
+# The calibration's lab specimens with and without the SPH parts' forces.
+floe_calibration_test(floe_lab_sph_tests integration 1 120 integration/lab_sph_test.cc)
 
 # Stability suite (label 'stability'; the heaviest also 'slow'): each case
 # states the physical bound it asserts (docs/reliability.md).

@@ -116,6 +116,7 @@ namespace floe::test
     LabResult   result;
     Curve       curve;
     std::size_t n_bonds = 0, n_intact = 0, n_particles = 0;
+    std::size_t n_sph_parts = 0; ///< DS particles with an SPH part (effect 'sph')
   };
 
   /// The case with `overrides`, writing to `dir` with no progress lines
@@ -142,6 +143,7 @@ namespace floe::test
     r.n_bonds     = sim.bonds().n_bonds();
     r.n_intact    = sim.bonds().n_intact();
     r.n_particles = sim.particles().n_particles();
+    r.n_sph_parts = sim.report().n_sph_ds;
     EXPECT_TRUE(fs::exists(dir.path() + "/series.h5"));
     EXPECT_TRUE(fs::exists(dir.path() + "/particles.pvd"));
     return r;

@@ -124,6 +124,18 @@ namespace floe::analysis
       integral += 0.5 * (fw[i] + fw[i - 1]) * (tw[i] - tw[i - 1]);
     a.mean = a.end > a.start ? integral / (a.end - a.start) : fw.front();
 
+    if (o.hold_time > 0 && a.end - a.start >= o.hold_time)
+      {
+        const std::vector<double> held = moving_average(tw, fw, o.hold_time);
+        for (std::size_t i = 0; i < n; ++i)
+          if (tw[i] - 0.5 * o.hold_time >= a.start && tw[i] + 0.5 * o.hold_time <= a.end &&
+              held[i] > a.held_maximum)
+            {
+              a.held_maximum = held[i];
+              a.time_of_held_maximum = tw[i];
+            }
+      }
+
     const std::vector<double> s = moving_average(tw, fw, o.smoothing_window);
     a.smoothed_maximum = *std::max_element(s.begin(), s.end());
     const double threshold = o.peak_prominence * a.smoothed_maximum;

@@ -17,6 +17,11 @@ namespace floe::analysis
     /// removes the contact chatter of single particles (a few ms) and keeps
     /// the failure cycles (about a second).
     double smoothing_window = 0.1;
+    /// Window (s) of the held maximum: the largest mean of the load over
+    /// any window this long. The largest sample can be a spike of a few
+    /// milliseconds (the last ones before a sheet fails); this is the load
+    /// the ice holds for the window. 0: not computed.
+    double hold_time = 0.05;
     /// A peak counts when it rises above both neighbouring valleys by at least
     /// this fraction of the smoothed maximum (topographic prominence).
     double peak_prominence = 0.25;
@@ -43,6 +48,11 @@ namespace floe::analysis
     double maximum = 0;             ///< largest raw sample (N)
     double time_of_maximum = 0;     ///< s
     double smoothed_maximum = 0;    ///< largest smoothed value (N)
+    /// Largest centred moving average over hold_time, over the samples whose
+    /// whole window lies in the analysed one (N); 0 when the window is
+    /// shorter than hold_time or hold_time is 0.
+    double held_maximum = 0;
+    double time_of_held_maximum = 0; ///< centre of that window (s)
     double mean = 0;                ///< time average over the window (N)
     std::vector<LoadPeak> peaks;    ///< of the smoothed load, in time order
     double mean_peak = 0;           ///< mean raw value of the peaks (N)

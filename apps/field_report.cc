@@ -117,6 +117,7 @@ namespace floe::apps
     analysis::LoadAnalysisOptions o;
     o.start_time = c.field.analysis_start;
     o.smoothing_window = c.field.smoothing_window;
+    o.hold_time = c.field.hold_time;
     r.horizontal = analysis::analyse_load(t, along, o);
     r.structure_front = s.result("structure_front", std::nan(""));
     r.has_structure_front = std::isfinite(r.structure_front);
@@ -245,6 +246,12 @@ namespace floe::apps
       out << std::right << "\n";
     };
     row("maximum", h.maximum / 1e3, "kN", P / 1e3);
+    if (h.held_maximum > 0)
+      {
+        std::ostringstream what;
+        what << "held for " << c.field.hold_time * 1e3 << " ms";
+        row(what.str(), h.held_maximum / 1e3, "kN", P / 1e3);
+      }
     if (!h.peaks.empty())
       row("mean of the peaks", h.mean_peak / 1e3, "kN", 0);
     row("time average", h.mean / 1e3, "kN", 0);
@@ -340,6 +347,9 @@ namespace floe::apps
       .add("max_load_N", h.maximum)
       .add("time_of_max_s", h.time_of_maximum)
       .add("smoothed_max_N", h.smoothed_maximum)
+      .add("held_max_N", h.held_maximum)
+      .add("time_of_held_max_s", h.time_of_held_maximum)
+      .add("hold_time_s", c.field.hold_time)
       .add("mean_peak_N", h.mean_peak)
       .add("mean_load_N", h.mean)
       .add("period_peaks_s", h.period_from_peaks)

@@ -108,28 +108,30 @@ namespace floe::apps
     const double P = last.field.measured_maximum_load, T = last.field.measured_period;
     std::ofstream csv(o.directory + "/study.csv");
     csv << "value,diameter_m,layers,particles,bonds,steps,time_step_s,wall_s,calibration_s,"
-           "max_load_N,mean_peak_N,period_peaks_s,period_spectrum_s,peaks,measured_max_load_N,"
-           "measured_period_s\n"
+           "max_load_N,held_max_N,hold_time_s,mean_peak_N,period_peaks_s,period_spectrum_s,peaks,"
+           "measured_max_load_N,measured_period_s\n"
         << std::setprecision(8);
     std::ostringstream md;
     md << "Study of `" << o.entry << "` on `" << o.file << "` (`floe study`); measured: "
        << P / 1e3 << " kN, " << T << " s.\n\n"
        << "| " << o.entry << " | D (mm) | layers | particles | steps | wall (s) | max load (kN) | "
-          "error | mean peak (kN) | period, peaks (s) | period, spectrum (s) | error (peaks) |\n"
-       << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+          "error | held " << last.field.hold_time * 1e3 << " ms (kN) | mean peak (kN) | "
+          "period, peaks (s) | period, spectrum (s) | error (peaks) |\n"
+       << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto &r : rows)
       {
         const auto &h = r.report.horizontal;
         csv << '"' << r.value << '"' << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
             << r.bonds << ',' << r.steps << ',' << r.time_step << ',' << r.wall << ','
-            << r.calibration_wall << ',' << h.maximum << ',' << h.mean_peak << ','
+            << r.calibration_wall << ',' << h.maximum << ',' << h.held_maximum << ','
+            << last.field.hold_time << ',' << h.mean_peak << ','
             << h.period_from_peaks << ',' << h.period_from_spectrum << ',' << h.peaks.size()
             << ',' << P << ',' << T << '\n';
         md << std::setprecision(4) << "| " << r.value << " | " << r.diameter * 1e3 << " | "
            << r.layers << " | " << r.particles << " | " << r.steps << " | " << std::fixed
            << std::setprecision(0) << r.wall << std::defaultfloat << std::setprecision(4) << " | "
-           << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | " << h.mean_peak / 1e3
-           << " | ";
+           << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | "
+           << h.held_maximum / 1e3 << " | " << h.mean_peak / 1e3 << " | ";
         // As the run's summary: no period from fewer than three peaks.
         if (h.periodic())
           md << h.period_from_peaks << " | " << h.period_from_spectrum << " | "

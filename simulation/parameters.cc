@@ -137,6 +137,12 @@ namespace floe::simulation
     prm.declare_entry("Smoothing window", "0.1", Double(0),
                       "Moving-average window (s) before picking the load peaks; it removes "
                       "single-particle chatter, not the failure cycles.");
+    prm.declare_entry("Hold time", "0.05", Double(0),
+                      "Window (s) of the held maximum, the largest mean of the ice load over "
+                      "any window this long, reported beside the maximum. The maximum can be "
+                      "a spike of a few ms (the last ones before a sheet fails: "
+                      "docs/validation.md, \"How long the maxima last\"); the held maximum is "
+                      "the load the ice holds that long. 0: not reported.");
     prm.declare_entry("Failure event bonds", "20", Integer(1),
                       "The sheet's failure events ahead of the structure (the period "
                       "from the failures): a burst of bond failures ahead of the "
@@ -721,6 +727,7 @@ namespace floe::simulation
     c.field.crushing_coefficient = prm.get_double("Crushing coefficient");
     c.field.analysis_start = prm.get_double("Analysis start");
     c.field.smoothing_window = prm.get_double("Smoothing window");
+    c.field.hold_time = prm.get_double("Hold time");
     c.field.load_record = prm.get("Load record");
     c.field.failure_event_bonds = std::size_t(prm.get_integer("Failure event bonds"));
     c.field.failure_event_gap = prm.get_double("Failure event gap");

@@ -135,6 +135,7 @@ namespace floe::simulation
       double waterline_diameter = 0, top_diameter = 0, cone_angle = 60; ///< m, m, deg
       double crushing_coefficient = 2.8e6;                   ///< C_R (Pa)
       double analysis_start = -1, smoothing_window = 0.1;    ///< s
+      double hold_time = 0.05; ///< s, the held maximum's window (Hold time)
       std::string load_record = "sample";                    ///< sample|interval mean
       /// The sheet's failure events ahead of the structure (analysis/failure_events.h).
       std::size_t failure_event_bonds = 20;

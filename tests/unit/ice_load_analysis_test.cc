@@ -112,6 +112,39 @@ TEST(IceLoadAnalysis, APeriodNeedsThreePeaks)
     }
 }
 
+TEST(IceLoadAnalysis, HeldMaximumAveragesASpikeAway)
+{
+  // A sheet holding 30 kN for 0.4 s with a 10 ms spike to 50 kN in its
+  // middle (the last milliseconds before a failure), sampled every 1 ms.
+  // The maximum is the spike; held for 50 ms the load is the window's
+  // mean, (40 ms x 30 kN + 10 ms x 50 kN) / 50 ms = 34 kN, within one
+  // sample's share (20 kN / 50 = 0.4 kN) of the window's edges. Three
+  // samples of 400 kN at the record's end count only in windows that lie
+  // inside the record (1.2 MN / 51 samples = 24 kN); the half window at
+  // the last sample would make them 1.2 MN / 26 = 46 kN.
+  const auto t = times(1e-3, 0.6);
+  std::vector<double> f;
+  for (double ti : t)
+    f.push_back(ti < 0.1 || ti > 0.5 ? 0.0 : (ti >= 0.2995 && ti < 0.3095 ? 50e3 : 30e3));
+  for (std::size_t k = t.size() - 3; k < t.size(); ++k)
+    f[k] = 400e3; // a spike on the last three samples
+  LoadAnalysisOptions o;
+  o.start_time = 0;
+  o.hold_time = 0.05;
+  const LoadAnalysis a = analyse_load(t, f, o);
+  EXPECT_DOUBLE_EQ(a.maximum, 400e3);
+  EXPECT_NEAR(a.held_maximum, 34e3, 0.4e3);
+  EXPECT_NEAR(a.time_of_held_maximum, 0.304, 0.026); // a window that holds the spike
+  // Longer than the spike's neighbourhood: 0.4 s x 30 kN + 10 ms x 20 kN over 0.4 s.
+  o.hold_time = 0.4;
+  EXPECT_NEAR(analyse_load(t, f, o).held_maximum, 30e3 + 20e3 * 0.01 / 0.4, 0.1e3);
+  // Off, and a window longer than the record: not computed.
+  o.hold_time = 0;
+  EXPECT_EQ(analyse_load(t, f, o).held_maximum, 0.0);
+  o.hold_time = 1.0;
+  EXPECT_EQ(analyse_load(t, f, o).held_maximum, 0.0);
+}
+
 TEST(IceLoadAnalysis, UnevenSamplingAndStartAtFirstLoad)
 {
   // Samples at irregular spacing (0.5 to 1.5 ms), no load for the first

@@ -58,6 +58,11 @@ def main():
                    if k == 0 else None)
     ax.axhline(a["max_load_N"] / 1e3, color="tab:red", lw=0.8, ls=":",
                label=f"floe maximum {a['max_load_N'] / 1e3:.1f} kN")
+    if a.get("held_max_N", 0) > 0:
+        # The largest mean over Field reference/Hold time (a spike of a few
+        # ms can make the maximum; this is the load the ice holds).
+        ax.axhline(a["held_max_N"] / 1e3, color="tab:red", lw=0.8, ls="-", alpha=0.5,
+                   label=f"held for {a['hold_time_s'] * 1e3:.0f} ms {a['held_max_N'] / 1e3:.1f} kN")
     if a.get("measured_max_load_N", 0) > 0:
         ax.axhline(a["measured_max_load_N"] / 1e3, color="k", lw=1.0, ls="--",
                    label=f"measured maximum {a['measured_max_load_N'] / 1e3:.1f} kN")

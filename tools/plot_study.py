@@ -40,6 +40,9 @@ def main():
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), dpi=120)
     ax = axes[0]
     ax.plot(x, [float(r["max_load_N"]) / 1e3 for r in rows], "o-", label="floe maximum")
+    if "held_max_N" in rows[0]:  # study.csv files written before floe reported it lack it
+        ms = float(rows[0]["hold_time_s"]) * 1e3
+        ax.plot(x, [float(r["held_max_N"]) / 1e3 for r in rows], "^-", label=f"floe, held {ms:.0f} ms")
     ax.plot(x, [float(r["mean_peak_N"]) / 1e3 for r in rows], "s--", label="floe mean peak")
     if P > 0:
         ax.axhline(P, color="k", ls="--", label=f"measured {P:.1f} kN")

@@ -26,6 +26,7 @@ namespace floe::apps
       unsigned layers = 0;
       std::size_t particles = 0, bonds = 0, steps = 0;
       double time_step = 0, wall = 0, calibration_wall = 0;
+      double hold_time = 0; ///< the run's Field reference/Hold time (s)
       FieldReport report;
     };
 
@@ -101,6 +102,7 @@ namespace floe::apps
         row.steps = sim.step_number();
         row.time_step = sim.report().time_step;
         row.report = report_field_run(c, std::cout);
+        row.hold_time = c.field.hold_time;
         rows.push_back(row);
         last = c;
       }
@@ -124,7 +126,7 @@ namespace floe::apps
         csv << '"' << r.value << '"' << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
             << r.bonds << ',' << r.steps << ',' << r.time_step << ',' << r.wall << ','
             << r.calibration_wall << ',' << h.maximum << ',' << h.held_maximum << ','
-            << last.field.hold_time << ',' << h.mean_peak << ','
+            << r.hold_time << ',' << h.mean_peak << ','
             << h.period_from_peaks << ',' << h.period_from_spectrum << ',' << h.peaks.size()
             << ',' << P << ',' << T << '\n';
         md << std::setprecision(4) << "| " << r.value << " | " << r.diameter * 1e3 << " | "

@@ -3,7 +3,7 @@
 // properties into the DEM model has little effect on the main mechanical
 // parameters of sea ice"). floe's calibration measures its lab specimens
 // with the SPH parts' mass but without their forces, and the field cases'
-// SPH variant ("the paper's full model") relies on that. So: the JZ20-2
+// SPH variants (and the paper's full model) rely on that. So: the JZ20-2
 // calibration's own specimens (L = h = 0.32 m, D = 121.6 mm) measured with
 // and without the SPH forces must give the same E_c, sigma_c and sigma_b.
 #include "lab_support.h"

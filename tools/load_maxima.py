@@ -12,8 +12,11 @@ mean of Fx (<group>_Fx_mean_N, the impulse over each series interval divided
 by its length, so that no impact falls between samples), and each window's
 maximum is that of its moving mean over w consecutive intervals (w times
 Output/Series interval). The 1-interval column is the maximum that
-`Field reference/Load record = interval mean` reports. The drift is taken
-along +x, as in every field case here."""
+`Field reference/Load record = interval mean` reports; for one window the
+run's summary prints the same quantity as "held for ..." (`Field
+reference/Hold time`, analysis::LoadAnalysis::held_maximum), so this script
+is for tables over several windows and runs. The drift is taken along +x,
+as in every field case here."""
 import csv
 import os
 import sys

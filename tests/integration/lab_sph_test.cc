@@ -10,7 +10,6 @@
 
 #include "calibration/lab_measurement.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -52,10 +51,8 @@ namespace
     auto o = floe::calibration::lab_overrides(jz20_2_calibration(), in, test, s, "unused");
     o.push_back({"Particles/DEM density", std::to_string(rho_dem)});
     o.push_back({"Scene/Effects", sph_forces ? "bonds, contact, walls, sph" : "bonds, contact, walls"});
-    // Output/Directory and the progress are quiet_case's (lab_support.h).
-    o.erase(std::remove_if(o.begin(), o.end(),
-                           [](const auto &e) { return e.first == "Output/Directory"; }),
-            o.end());
+    // The overrides apply in order, so quiet_case's (lab_support.h) own
+    // Output/Directory, appended after these, replaces "unused".
     LabRun r = run_lab(uniaxial ? s.uniaxial_case : s.bending_case, o,
                        std::string(uniaxial ? "sph-uniaxial" : "sph-bending") +
                          (sph_forces ? "-on" : "-off"));

@@ -55,6 +55,7 @@ commands:
                             Scene/Test = none: water tank, floating ice) and report
   lab uniaxial CASE.prm     uniaxial compression test (paper §3.2): E_c, nu, sigma_c
   lab bending CASE.prm      three-point bending test (paper §3.3): E_b, sigma_b
+  lab tension CASE.prm      direct tension test (in-plane, along or across the rows): E_t, sigma_t
   analyse CASE.prm          the ice-load analysis of a finished field run (maximum,
                             mean peak, period from peaks and spectrum, structure
                             response, measured and ISO 19906 beside); floe run
@@ -197,7 +198,7 @@ Plot it with: python3 tools/plot_lab.py <output directory>
     if (o.command == "lab")
       {
         if (positional.size() != 3)
-          throw std::invalid_argument("usage: floe lab uniaxial|bending CASE.prm");
+          throw std::invalid_argument("usage: floe lab uniaxial|bending|tension CASE.prm");
         o.sub  = positional[1];
         o.file = positional[2];
       }
@@ -226,6 +227,11 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         .add("compressive_modulus_Pa", r.compressive_modulus)
         .add("poissons_ratio", r.poissons_ratio)
         .add("compressive_strength_Pa", r.compressive_strength);
+    else if (r.test == LabTest::uniaxial_tension)
+      j.add("test", "uniaxial tension")
+        .add("tensile_modulus_Pa", r.tensile_modulus)
+        .add("poissons_ratio", r.poissons_ratio)
+        .add("tensile_strength_Pa", r.tensile_strength);
     else
       j.add("test", "three-point bending")
         .add("flexural_modulus_Pa", r.flexural_modulus)
@@ -262,6 +268,13 @@ Plot it with: python3 tools/plot_lab.py <output directory>
         << r.fit_r2 << ")\n"
         << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
         << "  compressive strength     = " << r.compressive_strength / 1e6 << " MPa at strain "
+        << r.strain_at_peak << "\n";
+    else if (r.test == LabTest::uniaxial_tension)
+      o << "uniaxial tension result\n"
+        << "  tensile modulus E_t      = " << r.tensile_modulus / 1e6 << " MPa (as eq 11, fit r2 "
+        << r.fit_r2 << ")\n"
+        << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
+        << "  tensile strength         = " << r.tensile_strength / 1e6 << " MPa at strain "
         << r.strain_at_peak << "\n";
     else
       o << "three-point bending result\n"
@@ -367,12 +380,15 @@ int main(int argc, char **argv)
         {
           const LabTest want = o.sub == "uniaxial" ? LabTest::uniaxial_compression
                                : o.sub == "bending" ? LabTest::three_point_bending
+                               : o.sub == "tension" ? LabTest::uniaxial_tension
                                                     : throw std::invalid_argument(
-                                                        "floe lab: the test is 'uniaxial' or 'bending', not '" + o.sub + "'");
+                                                        "floe lab: the test is 'uniaxial', 'bending' or 'tension', not '" + o.sub + "'");
           if (c.test != want)
             throw InputError(o.file, "Scene/Test",
                              "this case describes a different test; run it with floe lab " +
-                               std::string(c.test == LabTest::uniaxial_compression ? "uniaxial" : "bending") +
+                               std::string(c.test == LabTest::uniaxial_compression ? "uniaxial"
+                                           : c.test == LabTest::uniaxial_tension   ? "tension"
+                                                                                   : "bending") +
                                " or floe run");
         }
 

@@ -367,6 +367,9 @@ namespace floe::simulation
       }
     if (band_.n_particles() > 0)
       band_.save(w, "band");
+    for (std::size_t k = 0; k < lab_.grips.size(); ++k)
+      if (lab_.grips[k].n_particles() > 0)
+        lab_.grips[k].save(w, "grips/" + std::to_string(k));
     if (sph_on_)
       sph_.save(w, "sph");
     if (structure_)
@@ -489,6 +492,9 @@ namespace floe::simulation
       }
     if (band_.n_particles() > 0)
       band_.restore(r, "band");
+    for (std::size_t k = 0; k < lab_.grips.size(); ++k)
+      if (lab_.grips[k].n_particles() > 0)
+        lab_.grips[k].restore(r, "grips/" + std::to_string(k));
     if (sph_on_)
       sph_.restore(r, "sph");
     if (structure_)

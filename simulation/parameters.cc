@@ -52,9 +52,11 @@ namespace floe::simulation
                       "hydrostatic water: the cheap water model; sph water: SPH water "
                       "particles in a tank (subsection Water). No water effect: no water.");
     prm.declare_entry("Test", "uniaxial compression",
-                      Selection("uniaxial compression|three-point bending|none"),
-                      "The virtual lab test this case runs (paper §3.2, §3.3); none: a "
-                      "free scene (ice block and/or water) run to Time/End time.");
+                      Selection("uniaxial compression|three-point bending|uniaxial tension|none"),
+                      "The virtual lab test this case runs (paper §3.2, §3.3); uniaxial "
+                      "tension: a direct tension test between two grips (not in the paper: "
+                      "the in-plane tensile strength that a wedge's splitting loads); none: "
+                      "a free scene (ice block and/or water) run to Time/End time.");
     prm.declare_entry("Threads", "0", Integer(0),
                       "OpenMP threads (0: OMP_NUM_THREADS or all cores).");
     prm.leave_subsection();
@@ -306,6 +308,22 @@ namespace floe::simulation
                       "Three-point bending: radius of the support cylinders (m).");
     prm.declare_entry("Indenter radius", "0.02", Double(0),
                       "Three-point bending: radius of the loading cylinder (m).");
+    prm.declare_entry("Tension axis", "x", Selection("x|y|z"),
+                      "Uniaxial tension: the axis the specimen is pulled along. The HCP "
+                      "layers are normal to z and their close-packed rows run along x, as "
+                      "in a level-ice sheet with Row direction = x: x pulls along the rows, "
+                      "y across them (both in the sheet's plane), z through the layers.");
+    prm.declare_entry("Grip depth", "3", Double(0),
+                      "Uniaxial tension: each grip holds the particles within this many "
+                      "particle diameters of its end of the specimen (at least 0.5, so "
+                      "that it holds the end's layer of spheres). The fixed grip's mean "
+                      "velocity is held at zero, the moving grip's at Speed along Tension "
+                      "axis; within a grip the nodes move freely, so the grip pulls every "
+                      "node with the same force per unit mass (a uniform traction, not a "
+                      "clamp) and the specimen may narrow there. The load still enters "
+                      "near a grip's inner edge, where the specimen breaks first; the "
+                      "strength grows by 4.5% from 1.5 to 3 diameters and by 0.7% from 3 to "
+                      "6 (cases/lab-tension), so 3 is the default.");
     prm.leave_subsection();
 
     prm.enter_subsection("SPH");
@@ -526,6 +544,7 @@ namespace floe::simulation
     for (const auto &e : dealii::Utilities::split_string_list(prm.get("Effects")))
       c.effects.insert(e);
     c.test    = prm.get("Test") == "uniaxial compression" ? LabTest::uniaxial_compression
+              : prm.get("Test") == "uniaxial tension"     ? LabTest::uniaxial_tension
               : prm.get("Test") == "none"                 ? LabTest::none
                                                           : LabTest::three_point_bending;
     c.threads = prm.get_integer("Threads");
@@ -592,6 +611,8 @@ namespace floe::simulation
     c.span             = prm.get_double("Span");
     c.roller_radius    = prm.get_double("Roller radius");
     c.indenter_radius  = prm.get_double("Indenter radius");
+    c.tension_axis     = prm.get("Tension axis") == "x" ? 0 : prm.get("Tension axis") == "y" ? 1 : 2;
+    c.grip_depth       = prm.get_double("Grip depth");
     prm.leave_subsection();
 
     prm.enter_subsection("SPH");
@@ -674,7 +695,7 @@ namespace floe::simulation
         require(c.bond.shear_strength > 0, c, "Bonds/Shear strength", "must be positive (Pa)");
         require(c.bond.radius_coefficient > 0, c, "Bonds/Radius coefficient", "must be positive");
       }
-    if (c.is_lab())
+    if (c.is_lab() && c.test != LabTest::uniaxial_tension)
       require(c.has("walls"), c, "Scene/Effects",
               "a lab test loads the specimen through walls: add 'walls' to Effects");
     else
@@ -825,6 +846,21 @@ namespace floe::simulation
                   std::to_string(c.size[0]) + " m)");
         require(c.roller_radius > 0 && c.indenter_radius > 0, c, "Loading/Roller radius",
                 "roller and indenter radii must be positive (m)");
+      }
+    if (c.test == LabTest::uniaxial_tension)
+      {
+        const double length = c.size[std::size_t(c.tension_axis)];
+        require(c.grip_depth >= 0.5, c, "Loading/Grip depth",
+                "a grip must hold at least the end's layer of spheres: at least 0.5 "
+                "particle diameters");
+        require(2.0 * c.grip_depth * c.diameter + 2.0 * c.diameter < length, c,
+                "Loading/Grip depth",
+                "the two grips (" + std::to_string(c.grip_depth) + " particle diameters "
+                  "each) leave less than two diameters of free specimen between them "
+                  "along Tension axis (Specimen/Size " + std::to_string(length) +
+                  " m): lengthen the specimen or make the grips shallower");
+        require(c.has("bonds"), c, "Scene/Effects",
+                "a tension test pulls on the bonds: add 'bonds' to Effects");
       }
     return c;
   }

@@ -25,6 +25,7 @@ namespace floe::simulation
   {
     uniaxial_compression,
     three_point_bending,
+    uniaxial_tension, ///< direct tension between two grips (simulation/virtual_lab.h)
     none ///< a free scene (water tank, floating ice): runs to Time/End time
   };
 
@@ -73,6 +74,8 @@ namespace floe::simulation
     double span              = 1.0;
     double roller_radius     = 0.02;
     double indenter_radius   = 0.02;
+    int    tension_axis      = 0;   ///< uniaxial tension: pulled along x (0), y (1), z (2)
+    double grip_depth        = 3.0; ///< uniaxial tension: grip depth / particle diameter
 
     // SPH (effects "sph" and "sph water"; paper §3.2)
     particles::SphParameters sph;       ///< smoothing length set by the scene

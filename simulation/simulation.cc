@@ -397,6 +397,7 @@ namespace floe::simulation
   void Simulation::print_report(std::ostream &o) const
   {
     o << "floe scene: " << (par_.test == LabTest::uniaxial_compression ? "uniaxial compression"
+                            : par_.test == LabTest::uniaxial_tension  ? "uniaxial tension"
                             : par_.test == LabTest::none              ? "free scene"
                                                                        : "three-point bending")
       << " (" << par_.file << ")\n  effects:";
@@ -426,6 +427,11 @@ namespace floe::simulation
         << " strips (mean horizontal velocity of each prescribed)";
     else if (pusher_ != npos_wall)
       o << "\n  driver: pusher wall at the far edge";
+    if (par_.test == LabTest::uniaxial_tension)
+      o << "\n  grips: " << lab_.grips[0].n_particles() << " and " << lab_.grips[1].n_particles()
+        << " particles within " << par_.grip_depth << " D of the ends along "
+        << "xyz"[par_.tension_axis] << " (the mean velocity of each prescribed); gauge length "
+        << lab_.length0 << " m, section " << lab_.area << " m^2";
     if (hydrostatic_)
       o << "\n  hydrostatic water: level " << par_.water.level << " m, rho_w "
         << par_.water.density << " kg/m^3";
@@ -548,6 +554,8 @@ namespace floe::simulation
       }
     if (band_.n_particles() > 0)
       band_.constrain(particles_, driver_velocity(), dt_); // after every force
+    if (par_.test == LabTest::uniaxial_tension)
+      constrain_grips(par_, lab_, particles_, dt_); // after every force, as the band
     {
       dealii::TimerOutput::Scope s(timers, "integration");
       // On steps that will be recorded keep v_{n-1/2} for the energy.
@@ -616,6 +624,8 @@ namespace floe::simulation
     for (std::size_t k = 0; k < walls_.size(); ++k)
       e.wall_work += walls_[k].work;
     e.wall_work += band_.work(); // the driver band's work, booked like a wall's
+    for (const auto &grip : lab_.grips)
+      e.wall_work += grip.work(); // the tension test's grips, booked like walls
     if (structure_)
       {
         // With the particles' work of the coupling step under way, which
@@ -1015,6 +1025,13 @@ namespace floe::simulation
         out_->series.set_result("poissons_ratio", r.poissons_ratio);
         out_->series.set_result("compressive_strength", r.compressive_strength);
       }
+    else if (r.test == LabTest::uniaxial_tension)
+      {
+        out_->series.set_result("tensile_modulus", r.tensile_modulus);
+        out_->series.set_result("poissons_ratio", r.poissons_ratio);
+        out_->series.set_result("tensile_strength", r.tensile_strength);
+        out_->series.set_result("tension_axis", double(par_.tension_axis)); // 0 x, 1 y, 2 z
+      }
     else
       {
         out_->series.set_result("flexural_modulus", r.flexural_modulus);
@@ -1062,7 +1079,7 @@ namespace floe::simulation
   void Simulation::write_curve_files(const LabResult &r) const
   {
     std::ofstream csv(par_.output_directory + "/curve.csv");
-    const bool uni = r.test == LabTest::uniaxial_compression;
+    const bool uni = r.test == LabTest::uniaxial_compression || r.test == LabTest::uniaxial_tension;
     csv << (uni ? "displacement_m,load_N,strain,stress_Pa,lateral_strain\n"
                 : "deflection_m,load_N,strain,stress_Pa,lateral_strain\n");
     csv << std::setprecision(10);

@@ -33,6 +33,45 @@ namespace floe::simulation
       }
     const double r = 0.5 * c.diameter;
     contact::Wall w;
+    // Uniaxial tests: the middle third along the axis, for the lateral strain.
+    const auto keep_mid_section = [&](const Vec3 &axis) {
+      const double a0 = lo.dot(axis), a1 = hi.dot(axis);
+      const double s0 = a0 + (a1 - a0) / 3.0, s1 = a0 + 2.0 * (a1 - a0) / 3.0;
+      for (std::size_t i = first; i < p.n_particles(); ++i)
+        if (p.position[i].dot(axis) >= s0 && p.position[i].dot(axis) <= s1)
+          g.mid_section.push_back(std::uint32_t(i));
+      g.lateral0 = 1.0;
+      g.lateral0 = lab_lateral_strain(g, p) + 1.0; // mean distance from the axis
+    };
+    if (c.test == LabTest::uniaxial_tension)
+      {
+        const int a = c.tension_axis;
+        g.axis = Vec3::Unit(a);
+        // One strip per grip (a strip wider than the specimen), its whole
+        // mean velocity prescribed (no free direction).
+        const double depth = c.grip_depth * c.diameter;
+        const double one_strip = 10.0 * (hi - lo).norm() + c.diameter;
+        g.grips[0].select(p, first, p.n_particles(), g.axis, Vec3::Zero(), depth, one_strip);
+        g.grips[1].select(p, first, p.n_particles(), -g.axis, Vec3::Zero(), depth, one_strip);
+        const auto centroid = [&](const particles::VelocityBand &grip) {
+          double s = 0.0;
+          for (std::size_t i : grip.indices())
+            s += p.position[i].dot(g.axis);
+          return s / double(grip.indices().size());
+        };
+        const double c0 = centroid(g.grips[0]), c1 = centroid(g.grips[1]);
+        g.length0 = c1 - c0;
+        // Start in the homogeneous stretching that the grips drive (v
+        // growing linearly from the fixed grip's centroid to the moving
+        // one's, so both grips' means start at their velocities): a
+        // specimen at rest would take the moving grip's whole momentum in
+        // its first step, as an impulse on the load record and a stress wave.
+        for (std::size_t i = first; i < p.n_particles(); ++i)
+          p.velocity[i] = c.loading_speed * (p.position[i].dot(g.axis) - c0) / g.length0 * g.axis;
+        g.area    = c.size[std::size_t((a + 1) % 3)] * c.size[std::size_t((a + 2) % 3)];
+        keep_mid_section(g.axis);
+        return g;
+      }
     if (c.test == LabTest::uniaxial_compression)
       {
         // Plates touch the end spheres: no initial overlap, no initial gap.
@@ -48,13 +87,7 @@ namespace floe::simulation
         g.loading_wall = walls.add(w);
         g.length0 = (hi.z() - lo.z()) + 2 * r;
         g.area    = c.size[0] * c.size[1];
-        // Middle third of the specimen for the lateral strain.
-        const double z0 = lo.z() + (hi.z() - lo.z()) / 3.0, z1 = lo.z() + 2 * (hi.z() - lo.z()) / 3.0;
-        for (std::size_t i = first; i < p.n_particles(); ++i)
-          if (p.position[i].z() >= z0 && p.position[i].z() <= z1)
-            g.mid_section.push_back(std::uint32_t(i));
-        g.lateral0 = 1.0;
-        g.lateral0 = lab_lateral_strain(g, p) + 1.0; // mean radial distance
+        keep_mid_section(Vec3::UnitZ());
       }
     else
       {
@@ -98,32 +131,62 @@ namespace floe::simulation
 
   double lab_load(const LabGeometry &g, const contact::Walls &walls)
   {
+    if (g.grips[1].n_particles() > 0)
+      return g.grips[1].reaction().dot(g.axis); // the pull on the ice
     return walls[g.loading_wall].reaction.z() * (walls[g.loading_wall].velocity.z() < 0 ? 1.0 : -1.0);
   }
 
   double lab_displacement(const LabGeometry &g, const contact::Walls &walls)
   {
+    if (g.grips[1].n_particles() > 0)
+      return g.grips[1].displacement().dot(g.axis); // the fixed grip's mean stays put
     return -walls[g.loading_wall].displacement.z();
+  }
+
+  void constrain_grips(const CaseParameters &c, LabGeometry &g, particles::ParticleStorage &p,
+                       double dt)
+  {
+    g.grips[0].constrain(p, Vec3::Zero(), dt);
+    g.grips[1].constrain(p, c.loading_speed * g.axis, dt);
   }
 
   double lab_lateral_strain(const LabGeometry &g, const particles::ParticleStorage &p)
   {
     if (g.mid_section.empty())
       return 0.0;
-    double cx = 0, cy = 0;
+    // Distances from the section's own axis (the specimen's centre line).
+    const auto across = [&g](const Vec3 &x) { return Vec3(x - g.axis * g.axis.dot(x)); };
+    Vec3 centre = Vec3::Zero();
     for (auto i : g.mid_section)
-      {
-        cx += p.position[i].x();
-        cy += p.position[i].y();
-      }
-    cx /= g.mid_section.size();
-    cy /= g.mid_section.size();
+      centre += across(p.position[i]);
+    centre /= double(g.mid_section.size());
     double mean = 0;
     for (auto i : g.mid_section)
-      mean += std::hypot(p.position[i].x() - cx, p.position[i].y() - cy);
+      mean += (across(p.position[i]) - centre).norm();
     mean /= g.mid_section.size();
     return mean / g.lateral0 - 1.0;
   }
+
+  namespace
+  {
+    /// Slope of the lateral against the axial strain over the window of the
+    /// modulus fit (10% to 50% of the peak load): Poisson's ratio up to sign.
+    double lateral_slope(const LabGeometry &g, const std::vector<double> &disp,
+                         const std::vector<double> &load, const std::vector<double> &lateral,
+                         std::size_t peak)
+    {
+      std::size_t first = 0;
+      while (first < peak && load[first] < 0.1 * load[peak])
+        ++first;
+      std::size_t last = first;
+      while (last <= peak && load[last] <= 0.5 * load[peak])
+        ++last;
+      std::vector<double> axial(disp.size());
+      for (std::size_t k = 0; k < disp.size(); ++k)
+        axial[k] = disp[k] / g.length0;
+      return fit_linear(axial, lateral, first, last).slope;
+    }
+  } // namespace
 
   LabResult analyse_lab(const CaseParameters &c, const LabGeometry &g,
                         const std::vector<double> &disp,
@@ -146,18 +209,15 @@ namespace floe::simulation
         res.strain_at_peak       = res.displacement_at_peak / g.length0;
         // eq 11: E_c = F / (eps a^2) on the linear part: slope dF/d(dl) l / a^2
         res.compressive_modulus = fit.slope * g.length0 / g.area;
-        // Poisson: lateral against axial strain over the same window.
-        std::size_t first = 0;
-        while (first < peak && load[first] < 0.1 * load[peak])
-          ++first;
-        std::size_t last = first;
-        while (last <= peak && load[last] <= 0.5 * load[peak])
-          ++last;
-        std::vector<double> axial(disp.size());
-        for (std::size_t k = 0; k < disp.size(); ++k)
-          axial[k] = disp[k] / g.length0;
-        const LinearFit lat = fit_linear(axial, lateral, first, last);
-        res.poissons_ratio  = lat.slope; // lateral grows as the specimen shortens
+        res.poissons_ratio = lateral_slope(g, disp, load, lateral, peak); // widens as it shortens
+      }
+    else if (c.test == LabTest::uniaxial_tension)
+      {
+        res.tensile_strength = res.peak_load / g.area;
+        res.strain_at_peak   = res.displacement_at_peak / g.length0;
+        // As eq 11: the slope dF/d(dl) over the grips' gauge length l0 and a^2.
+        res.tensile_modulus = fit.slope * g.length0 / g.area;
+        res.poissons_ratio = -lateral_slope(g, disp, load, lateral, peak); // narrows as it lengthens
       }
     else
       {

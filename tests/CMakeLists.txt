@@ -94,6 +94,7 @@ target_link_libraries(floe_free_scene_tests floe_analysis)
 
 # End-to-end lab runs (coarse specimens, each well under 30 s on one core).
 floe_simulation_test(floe_lab_integration_tests integration 1 240 integration/lab_test.cc)
+floe_simulation_test(floe_lab_tension_tests integration 1 120 integration/lab_tension_test.cc)
 
 # The paper's resolution: minutes on one core (label 'slow', not in CI).
 # One thread as well: on a shared machine a spinning second OpenMP thread

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Plot a floe virtual-lab run: stress-strain (uniaxial) or load-deflection
-(bending) from <dir>/curve.csv, with the fitted elastic line and the peak,
+"""Plot a floe virtual-lab run: stress-strain (uniaxial compression or
+tension) or load-deflection (bending) from <dir>/curve.csv, with the fitted elastic line and the peak,
 written to <dir>/curve.png.  Usage: plot_lab.py OUTPUT_DIR [--title T]"""
 import csv
 import json
@@ -52,6 +52,13 @@ def main():
             ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label="E_c line")
         if "compressive_strength" in results:
             lab.append(f"σ_c = {results['compressive_strength'] / 1e6:.3g} MPa")
+        if "tensile_modulus" in results:
+            E = results["tensile_modulus"] / 1e6
+            lab.append(f"E_t = {E:.0f} MPa")
+            xs = [0, x[k]]
+            ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label="E_t line")
+        if "tensile_strength" in results:
+            lab.append(f"σ_t = {results['tensile_strength'] / 1e6:.3g} MPa")
     ax.set_ylim(bottom=min(0, min(y)), top=1.15 * y[k])
     ax.set_title(title or (", ".join(lab) if lab else d))
     ax.grid(alpha=0.3)
@@ -59,17 +66,19 @@ def main():
     fig.tight_layout()
     out = os.path.join(d, "curve.png")
     fig.savefig(out)
-    fracture = plot_fracture(d, bending)
+    fracture = plot_fracture(d, bending, int(results.get("tension_axis", 2)))
     if "--json" in sys.argv:
         print(json.dumps({"plot": out, "fracture": fracture, **results}))
     else:
         print(f"plot written to {out}" + (f", fracture picture to {fracture}" if fracture else ""))
 
 
-def plot_fracture(d, bending):
+def plot_fracture(d, bending, axis=2):
     """Side view of the final specimen, each sphere coloured by its intact
     bonds (12 in the interior of an undamaged lattice): cracks show as the
-    spheres that lost theirs. Returns the PNG path, or None."""
+    spheres that lost theirs. A tension specimen pulled along x or y
+    (axis 0 or 1) is drawn lying along that axis. Returns the PNG path, or
+    None."""
     try:
         import h5py
 
@@ -78,12 +87,15 @@ def plot_fracture(d, bending):
             x, y, z, nb = (f[k][()] for k in ("x", "y", "z", "intact_bonds"))
     except Exception:
         return None
-    fig, ax = plt.subplots(figsize=(10, 2.4) if bending else (3.6, 6), dpi=120)
+    lying = bending or axis < 2
+    if axis == 1:  # pulled along y: look along x
+        x, y = y, x
+    fig, ax = plt.subplots(figsize=(10, 2.4) if lying else (3.6, 6), dpi=120)
     # front half only, so the picture shows a section rather than the surface
     front = y <= (y.min() + y.max()) / 2
     sc = ax.scatter(x[front], z[front], c=nb[front], s=6, cmap="viridis", vmin=0, vmax=12)
     ax.set_aspect("equal")
-    ax.set_xlabel("x (m)")
+    ax.set_xlabel("y (m)" if axis == 1 else "x (m)")
     ax.set_ylabel("z (m)")
     fig.colorbar(sc, ax=ax, label="intact bonds")
     ax.set_title("final state (front half)")

@@ -168,6 +168,18 @@ namespace
       EXPECT_EQ(e.entry(), "Scene/Effects");
       EXPECT_TRUE(contains(e.what(), f)) << e.what();
     }
+    {
+      // A tension test whose grips leave no specimen between them, and one
+      // whose grips hold less than the end's layer of spheres.
+      const std::string tension = std::string(FLOE_SOURCE_DIR) + "/cases/lab-tension/case.prm";
+      for (const char *depth : {"12", "0.3"})
+        {
+          const InputError e = expect_input_error(
+            [&] { read_case(tension, {{"Loading/Grip depth", depth}}); });
+          EXPECT_EQ(e.file(), tension);
+          EXPECT_EQ(e.entry(), "Loading/Grip depth");
+        }
+    }
   }
 
   TEST(InputErrors, MissingFileAndBadOverride)

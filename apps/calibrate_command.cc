@@ -48,6 +48,13 @@ namespace floe::apps
                                       " (run from floe's folder or give --uniaxial-case/--bending-case)");
       s.uniaxial_speed = number(o, "--uniaxial-speed", false, s.uniaxial_speed);
       s.bending_speed  = number(o, "--bending-speed", false, s.bending_speed);
+      if (o.values.count("--bending-section"))
+        {
+          const std::string &v = o.values.at("--bending-section");
+          if (v != "lab" && v != "sheet")
+            throw std::invalid_argument("--bending-section is 'lab' or 'sheet', not '" + v + "'");
+          s.bending_section = v == "sheet" ? fc::BendingSection::sheet : fc::BendingSection::lab;
+        }
       if (o.values.count("--work"))
         s.work_directory = o.values.at("--work");
       if (o.threads >= 0)
@@ -225,7 +232,8 @@ namespace floe::apps
     static const std::set<std::string> s = {
       "--Ec", "--sigma-c", "--sigma-b", "--L", "--D", "--mu", "--rho-sph", "--z", "--method",
       "--prm", "--E", "--bc", "--bn", "--bs", "--beta", "--tolerance", "--max-iterations", "--cache",
-      "--work", "--uniaxial-case", "--bending-case", "--uniaxial-speed", "--bending-speed"};
+      "--work", "--uniaxial-case", "--bending-case", "--uniaxial-speed", "--bending-speed",
+      "--bending-section"};
     return s;
   }
 

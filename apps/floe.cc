@@ -81,7 +81,8 @@ commands:
                             floe     iterate floe's virtual lab until E_c, sigma_c and
                                      sigma_b are within 5% (minutes; cached by inputs:
                                      --cache DIR, --no-cache; --tolerance, --beta,
-                                     --max-iterations, --work DIR)
+                                     --max-iterations, --work DIR; --bending-section
+                                     sheet: bend the sheet's own layers, L = h)
                             writes a .prm fragment a case can include (--prm FILE)
   measure --bc PA --z Z --bn PA --L M --D M [--bs PA] [--beta B] [--E PA] [--mu MU]
           [--no-bending]    floe's virtual lab (uniaxial, bending) on the calibration

@@ -49,6 +49,13 @@ namespace floe::calibration
       << s.specimens.uniaxial_speed << " " << s.specimens.bending_speed << "; threads "
       << s.specimens.threads << "; uniaxial case " << fnv1a(file_contents(s.specimens.uniaxial_case))
       << "; bending case " << fnv1a(file_contents(s.specimens.bending_case));
+    // Only the sheet's section and a given z are named, so that the other
+    // keys (and the caches already written with them) stay as they were.
+    if (s.specimens.bending_section == BendingSection::sheet)
+      k << "; bending section sheet";
+    // A given z (--z) is an input too; unset, the fitted formulas choose it.
+    if (in.stiffness_ratio)
+      k << "; z " << *in.stiffness_ratio;
     return k.str();
   }
 

@@ -34,6 +34,8 @@ namespace floe::calibration
             LabCalibrationSettings s;
             s.cache_directory = cache_directory;
             s.moment_contribution = c.ice_moment_contribution;
+            if (c.ice_bending_section == "sheet")
+              s.specimens.bending_section = BendingSection::sheet;
             const LabCalibrationResult lab = calibrate_by_lab(in, s, log);
             if (!lab.converged)
               throw std::invalid_argument(
@@ -63,6 +65,8 @@ namespace floe::calibration
     c.bond.moment_contribution        = m.moment_contribution;
     log << std::setprecision(4) << "  ice calibration (" << r.method << ", L = h = "
         << c.ice_thickness << " m, D = " << c.diameter << " m"
+        << (r.method == "floe" && c.ice_bending_section == "sheet" ? ", the sheet's bending section"
+                                                                   : "")
         << (r.from_cache ? ", cached" : "") << "): E " << m.youngs_modulus / 1e6 << " MPa, b_c "
         << m.bond_modulus / 1e6 << " MPa, z " << m.stiffness_ratio << ", b_n "
         << m.normal_strength / 1e6 << " MPa, b_s " << m.shear_strength / 1e6 << " MPa, beta "

@@ -76,6 +76,64 @@ namespace floe::calibration
                              });
   }
 
+  namespace
+  {
+    /// One Broyden iteration at the z of `first` (the fitted formulas'
+    /// start), its measurements appended to result.history.
+    void iterate_at(const FittedCalibration &first, const particles::CalibrationInputs &in,
+                    const LabCalibrationSettings &s, const Vec &target,
+                    LabCalibrationResult &result, std::ostream &log)
+    {
+      const double z = first.parameters.stiffness_ratio;
+      Vec x(std::log(first.parameters.bond_modulus), std::log(first.parameters.normal_strength),
+            std::log(first.parameters.shear_strength));
+      Mat J = first.jacobian;
+      log << std::setprecision(6) << "floe calibrate --method floe: iterating the virtual lab (uniaxial "
+          << s.specimens.uniaxial_speed * 1e3 << " mm/s, bending " << s.specimens.bending_speed * 1e3
+          << " mm/s, L = " << in.section << " m, D = " << in.diameter << " m, beta = "
+          << s.moment_contribution << ", z = " << z << "), stop at " << 100 * s.tolerance << "%"
+          << (s.specimens.bending_section == BendingSection::sheet ? "; bending the sheet's section"
+                                                                   : "")
+          << std::endl;
+      Vec y_prev = Vec::Zero(), x_prev = Vec::Zero();
+      for (unsigned int k = 0; k < s.max_iterations; ++k)
+        {
+          CalibrationIteration it;
+          it.trial    = from_unknowns(x, in, z, s.moment_contribution);
+          it.measured = measure(it.trial, in, s.specimens, "iteration-" + std::to_string(k));
+          it.error_Ec = it.measured.compressive_modulus / in.ice.compressive_modulus - 1.0;
+          it.error_sigma_c = it.measured.compressive_strength / in.ice.compressive_strength - 1.0;
+          it.error_sigma_b = it.measured.flexural_strength / in.ice.flexural_strength - 1.0;
+          result.history.push_back(it);
+          print_iteration(log, k, it);
+          if (it.max_error() <= s.tolerance)
+            break;
+
+          const Vec y = outputs(it.measured);
+          if (k > 0)
+            {
+              // Broyden's rank-one update from the last step (good Broyden).
+              const Vec dx = x - x_prev, dy = y - y_prev;
+              if (dx.squaredNorm() > 0.0)
+                J += (dy - J * dx) * dx.transpose() / dx.squaredNorm();
+            }
+          Vec step = J.fullPivLu().solve(target - y);
+          if (!step.allFinite())
+            step = first.jacobian.fullPivLu().solve(target - y);
+          // Trust region: at most a factor 2 per iteration, so one noisy
+          // bending result cannot throw the iteration far from the fit.
+          for (int d = 0; d < 3; ++d)
+            step[d] = std::clamp(step[d], -std::log(2.0), std::log(2.0));
+          x_prev = x;
+          y_prev = y;
+          x += step;
+          // b_n <= b_s <= (6z - 0.3) b_n: where the specimen fails in shear and
+          // sigma_c follows b_s (docs/calibration.md).
+          x[2] = std::clamp(x[2], x[1], x[1] + std::log(6.0 * z - 0.3));
+        }
+    }
+  } // namespace
+
   LabCalibrationResult calibrate_by_lab(const particles::CalibrationInputs &in,
                                         const LabCalibrationSettings &s, std::ostream &log)
   {
@@ -97,52 +155,26 @@ namespace floe::calibration
 
     const Vec target(std::log(in.ice.compressive_modulus), std::log(in.ice.compressive_strength),
                      std::log(in.ice.flexural_strength));
-    const double z = start.parameters.stiffness_ratio;
-    Vec x(std::log(start.parameters.bond_modulus), std::log(start.parameters.normal_strength),
-          std::log(start.parameters.shear_strength));
-    Mat J = start.jacobian;
-
     LabCalibrationResult result;
-    log << "floe calibrate --method floe: iterating the virtual lab (uniaxial "
-        << s.specimens.uniaxial_speed * 1e3 << " mm/s, bending " << s.specimens.bending_speed * 1e3
-        << " mm/s, L = " << in.section << " m, D = " << in.diameter << " m, beta = "
-        << s.moment_contribution << ", z = " << z << "), stop at " << 100 * s.tolerance << "%"
-        << std::endl;
-    Vec y_prev = Vec::Zero(), x_prev = Vec::Zero();
-    for (unsigned int k = 0; k < s.max_iterations; ++k)
+    iterate_at(start, in, s, target, result, log);
+    // The fitted formulas choose z for the lab's bending section. On the
+    // sheet's own section sigma_b per b_n is lower, so the lowest z that
+    // reaches sigma_c/sigma_b there can be higher (docs/calibration.md): on
+    // that section, where z was not given and the lab did not converge, try
+    // z 0.05 higher, up to three times and 0.95.
+    for (int retry = 0; retry < 3 && !in.stiffness_ratio &&
+                        s.specimens.bending_section == BendingSection::sheet &&
+                        result.verification().max_error() > s.acceptance;
+         ++retry)
       {
-        CalibrationIteration it;
-        it.trial    = from_unknowns(x, in, z, s.moment_contribution);
-        it.measured = measure(it.trial, in, s.specimens, "iteration-" + std::to_string(k));
-        it.error_Ec = it.measured.compressive_modulus / in.ice.compressive_modulus - 1.0;
-        it.error_sigma_c = it.measured.compressive_strength / in.ice.compressive_strength - 1.0;
-        it.error_sigma_b = it.measured.flexural_strength / in.ice.flexural_strength - 1.0;
-        result.history.push_back(it);
-        print_iteration(log, k, it);
-        if (it.max_error() <= s.tolerance)
+        particles::CalibrationInputs raised = in;
+        raised.stiffness_ratio = result.history.back().trial.stiffness_ratio + 0.05;
+        if (*raised.stiffness_ratio > 0.95)
           break;
-
-        const Vec y = outputs(it.measured);
-        if (k > 0)
-          {
-            // Broyden's rank-one update from the last step (good Broyden).
-            const Vec dx = x - x_prev, dy = y - y_prev;
-            if (dx.squaredNorm() > 0.0)
-              J += (dy - J * dx) * dx.transpose() / dx.squaredNorm();
-          }
-        Vec step = J.fullPivLu().solve(target - y);
-        if (!step.allFinite())
-          step = start.jacobian.fullPivLu().solve(target - y);
-        // Trust region: at most a factor 2 per iteration, so one noisy
-        // bending result cannot throw the iteration far from the fit.
-        for (int d = 0; d < 3; ++d)
-          step[d] = std::clamp(step[d], -std::log(2.0), std::log(2.0));
-        x_prev = x;
-        y_prev = y;
-        x += step;
-        // b_n <= b_s <= (6z - 0.3) b_n: where the specimen fails in shear and
-        // sigma_c follows b_s (docs/calibration.md).
-        x[2] = std::clamp(x[2], x[1], x[1] + std::log(6.0 * z - 0.3));
+        log << "  not within " << 100 * s.acceptance << "% at z = "
+            << result.history.back().trial.stiffness_ratio << ": again at z = "
+            << *raised.stiffness_ratio << std::endl;
+        iterate_at(fitted_calibration(raised, s.moment_contribution), in, s, target, result, log);
       }
 
     const CalibrationIteration &best = result.verification();

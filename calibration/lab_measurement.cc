@@ -1,8 +1,11 @@
 #include "calibration/lab_measurement.h"
 
+#include "particles/hcp_lattice.h"
 #include "simulation/simulation.h"
 
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <filesystem>
 #include <sstream>
 
@@ -28,6 +31,33 @@ namespace floe::calibration
         return relative;
       return std::string(FLOE_SOURCE_DIR) + "/" + relative;
     }
+
+    /// The bending specimen's section (BendingSection): the box that holds
+    /// the sphere centres, and the section its stress is taken on.
+    struct SheetBeam
+    {
+      double box_width = 0, box_height = 0, stress_width = 0, stress_height = 0;
+      SheetBeam(double L, double D, BendingSection section)
+      {
+        if (section == BendingSection::lab)
+          {
+            box_width = box_height = stress_width = stress_height = L;
+            return;
+          }
+        const particles::SheetLayers layers = particles::sheet_layers(L, D);
+        if (layers.n < 2 || layers.misfit > 0.25 * D * std::sqrt(2.0 / 3.0))
+          throw std::invalid_argument(
+            "the sheet's bending section needs L = h close to a whole number (at least 2) of "
+            "HCP layers of D (h = (n - 1) D sqrt(2/3) + D)");
+        // 19 rows; the box takes in the B layers' offset (a third of a row)
+        // so that every layer has 19 rows, each standing for one row spacing.
+        const double row = D * std::sqrt(3.0) / 2.0;
+        box_width     = (18.0 * row + row / 3.0) * (1 + 1e-6);
+        box_height    = layers.centres;
+        stress_width  = 19.0 * row;
+        stress_height = L;
+      }
+    };
 
     /// Deliberately silent: the calibration prints one line per lab run.
     struct NullBuffer : std::streambuf
@@ -73,7 +103,9 @@ namespace floe::calibration
     else
       {
         const double span = 20.0 / 3.0 * L;
-        o.push_back({"Specimen/Size", number(28.0 / 3.0 * L) + ", " + number(L) + ", " + number(L)});
+        const SheetBeam beam(L, D, s.bending_section);
+        o.push_back({"Specimen/Size", number(28.0 / 3.0 * L) + ", " + number(beam.box_width) +
+                                        ", " + number(beam.box_height)});
         o.push_back({"Loading/Span", number(span)});
         o.push_back({"Loading/Roller radius", number(D)});
         o.push_back({"Loading/Indenter radius", number(D)});
@@ -129,8 +161,14 @@ namespace floe::calibration
         const simulation::LabResult b =
           run_lab_test(m, in, simulation::LabTest::three_point_bending, s, dir + "/bending",
                        out.bending_wall_time, out.bending_particles, out.bending_steps);
-        out.flexural_modulus  = b.flexural_modulus;
-        out.flexural_strength = b.flexural_strength;
+        // eq 19 and sigma_b = 3 F L / (2 b h^2) on the section the stress is
+        // taken on: the lab's box, or the sheet's own (SheetBeam).
+        const SheetBeam beam(in.section, in.diameter, s.bending_section);
+        const double    w = beam.stress_width, h = beam.stress_height;
+        out.flexural_modulus =
+          b.flexural_modulus * beam.box_width * std::pow(beam.box_height, 3) / (w * h * h * h);
+        out.flexural_strength =
+          b.flexural_strength * beam.box_width * beam.box_height * beam.box_height / (w * h * h);
       }
     return out;
   }

@@ -21,6 +21,20 @@ namespace floe::calibration
   /// lab specimens scaled to the section L: uniaxial L x L x 2.5 L (paper:
   /// 0.2 x 0.2 x 0.5 m); bending length 28/3 L, section L x L, span 20/3 L
   /// (paper: 1.4 m, 0.15 x 0.15 m, 1.0 m), support and indenter radius D.
+  /// The bending specimen's section. lab: the paper's L x L section, the
+  /// sphere centres filling the box and the stress on that box. sheet: the
+  /// section of the level-ice sheet the calibration is for, L = h: its own
+  /// HCP layers (particles::sheet_layers), 19 rows wide, and the stress on
+  /// the ice's section (19 row spacings by h). At the field cases' L/D = 2.6
+  /// the lab beam is a layer thicker and 4 rows wide, and a sheet calibrated
+  /// on it carries 16-22% less than its target in bending
+  /// (docs/calibration.md, "What the calibrated sheet carries").
+  enum class BendingSection
+  {
+    lab,
+    sheet
+  };
+
   struct LabSpecimens
   {
     std::string uniaxial_case; ///< template case (every other parameter)
@@ -30,6 +44,7 @@ namespace floe::calibration
     double uniaxial_speed = 0.05;
     /// Indenter speed (m/s): bending needs the paper's 10 mm/s (docs/lab.md).
     double bending_speed = 0.01;
+    BendingSection bending_section = BendingSection::lab;
     unsigned int threads = 0;               ///< 0: OpenMP default
     std::string  work_directory = "output/calibration";
   };

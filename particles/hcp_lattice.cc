@@ -199,4 +199,17 @@ namespace floe::particles
         }
     return added;
   }
+
+  SheetLayers sheet_layers(double thickness, double diameter)
+  {
+    SheetLayers l;
+    const double layer = diameter * std::sqrt(2.0 / 3.0);
+    const double n     = std::round((thickness - diameter) / layer) + 1.0;
+    l.n      = n >= 1.0 ? unsigned(n) : 0u;
+    l.misfit = std::abs((n - 1.0) * layer + diameter - thickness);
+    // The centres span (n - 1) layers; a part-per-million margin keeps the
+    // last layer inside the filled box against round-off.
+    l.centres = l.n > 0 ? (n - 1.0) * layer * (1 + 1e-6) + 1e-9 : 0.0;
+    return l;
+  }
 } // namespace floe::particles

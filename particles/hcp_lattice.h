@@ -60,4 +60,15 @@ namespace floe::particles
   std::size_t bond_touching_pairs(const ParticleStorage &p, BondList &bonds,
                                   const BondParameters &par, std::size_t first,
                                   double tolerance = 1e-6);
+
+  /// A level-ice sheet of thickness h in HCP layers of diameter D (layers
+  /// normal to z): n layers span (n - 1) D sqrt(2/3) + D from the lowest
+  /// sphere's bottom to the highest one's top.
+  struct SheetLayers
+  {
+    unsigned n = 0;          ///< the nearest whole number of layers
+    double   centres = 0.0;  ///< height of the box that holds their centres (m)
+    double   misfit  = 0.0;  ///< |(n - 1) D sqrt(2/3) + D - h| (m)
+  };
+  SheetLayers sheet_layers(double thickness, double diameter);
 } // namespace floe::particles

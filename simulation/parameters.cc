@@ -1,5 +1,6 @@
 #include "simulation/parameters.h"
 
+#include "particles/hcp_lattice.h"
 #include "simulation/input_error.h"
 #include "simulation/parameter_file.h"
 
@@ -94,6 +95,15 @@ namespace floe::simulation
                       "lab iterates at. 0 (floe's default) reaches the widest sigma_c/sigma_b; "
                       "a larger beta gives stronger bonds in tension for the same sigma_b "
                       "(docs/calibration.md, docs/validation.md).");
+    prm.declare_entry("Bending section", "lab", Selection("lab|sheet"),
+                      "Calibration = floe: the section of the bending specimen the lab "
+                      "iterates on. lab: the paper's h x h section, the sphere centres "
+                      "filling the box and the stress on that box. sheet: the sheet's own "
+                      "HCP layers, 19 rows wide, the stress on the ice's section (19 row "
+                      "spacings by h), so that the sheet carries its Flexural strength in "
+                      "bending; calibrated on the lab section a sheet of 3 layers carries "
+                      "16-22% less (docs/calibration.md, 'What the calibrated sheet "
+                      "carries'). The compression specimen is the paper's in both.");
     prm.declare_entry("Calibration", "none", Selection("none|paper|floe-fit|floe"),
                       "Where the particle parameters come from. none: Particles and Bonds "
                       "as written. paper: eqs 27-32 (LS-DYNA's particles). floe-fit: floe's "
@@ -322,7 +332,7 @@ namespace floe::simulation
                       "node with the same force per unit mass (a uniform traction, not a "
                       "clamp) and the specimen may narrow there. The load still enters "
                       "near a grip's inner edge, where the specimen breaks first; the "
-                      "strength grows by 4.5% from 1.5 to 3 diameters and by 0.7% from 3 to "
+                      "strength grows by 5.1% from 1.5 to 3 diameters and by 0.5% from 3 to "
                       "6 (cases/lab-tension), so 3 is the default.");
     prm.leave_subsection();
 
@@ -737,6 +747,7 @@ namespace floe::simulation
     c.ice_properties.flexural_strength = prm.get_double("Flexural strength");
     c.ice_calibration = prm.get("Calibration");
     c.ice_moment_contribution = prm.get_double("Moment contribution");
+    c.ice_bending_section     = prm.get("Bending section");
     prm.leave_subsection();
     prm.enter_subsection("Field reference");
     c.field.measured_maximum_load = prm.get_double("Measured maximum load");
@@ -760,17 +771,14 @@ namespace floe::simulation
       {
         require(!c.is_lab(), c, "Ice/Thickness",
                 "a level-ice sheet needs Scene/Test = none (0 keeps the lab specimen's Size)");
-        const double layer = c.diameter * std::sqrt(2.0 / 3.0);
-        const double n = std::round((c.ice_thickness - c.diameter) / layer) + 1.0;
-        require(n >= 1 && std::abs((n - 1) * layer + c.diameter - c.ice_thickness) <=
-                            0.25 * layer, c, "Ice/Thickness",
+        const particles::SheetLayers l = particles::sheet_layers(c.ice_thickness, c.diameter);
+        require(l.n >= 1 && l.misfit <= 0.25 * c.diameter * std::sqrt(2.0 / 3.0), c,
+                "Ice/Thickness",
                 "h = " + std::to_string(c.ice_thickness) + " m is not close to a whole number "
                 "of HCP layers of D = " + std::to_string(c.diameter) +
                 " m (h = (n - 1) D sqrt(2/3) + D); choose D or h so that it is");
-        // The centres span (n - 1) layers; a part-per-million margin keeps
-        // the last layer inside the filled box against round-off.
-        c.size[2] = (n - 1) * layer * (1 + 1e-6) + 1e-9;
-        c.sheet_layers = unsigned(n);
+        c.size[2]      = l.centres;
+        c.sheet_layers = l.n;
       }
     // After Ice/Thickness, which replaces the height of a sheet.
     for (int d = 0; d < 3; ++d)

@@ -129,6 +129,7 @@ namespace floe::simulation
     particles::IceProperties ice_properties;
     std::string ice_calibration = "none"; ///< none|paper|floe-fit|floe
     double ice_moment_contribution = 0.0; ///< beta of Calibration = floe
+    std::string ice_bending_section = "lab"; ///< Calibration = floe: lab | sheet
 
     // Field reference: what a field run is compared with (paper §5, ISO 19906)
     struct FieldReference

@@ -72,6 +72,9 @@ floe_calibration_test(floe_calibration_fit_tests unit 1 120 unit/calibration_fit
 floe_calibration_test(floe_calibration_slow_tests slow 2 7200 integration/calibration_slow_test.cc)
 # The calibration's lab specimens with and without the SPH parts' forces.
 floe_calibration_test(floe_lab_sph_tests integration 1 120 integration/lab_sph_test.cc)
+# The calibration's bending specimen on the sheet's own section.
+floe_calibration_test(floe_calibration_sheet_section_tests integration 1 120
+                      integration/calibration_sheet_section_test.cc)
 
 # Stability suite (label 'stability'; the heaviest also 'slow'): each case
 # states the physical bound it asserts (docs/reliability.md).

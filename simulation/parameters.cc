@@ -202,6 +202,14 @@ namespace floe::simulation
                       "Test = none: build the bonded HCP ice block (false: water only).");
     prm.declare_entry("Position", "0, 0, 0", List(Double(), 3, 3),
                       "Test = none: lower corner of the ice block (m).");
+    prm.declare_entry("Cut-out", "0, 0, 0", List(Double(), 3, 3),
+                      "Test = none: x, y, R (m). The ice block leaves out every sphere that "
+                      "would reach into the vertical cylinder of radius R about (x, y): a "
+                      "sheet whose front already follows a round structure, as level ice "
+                      "does once it has broken against it, instead of a straight edge that "
+                      "the structure first meets at one point (docs/validation.md, 'A front "
+                      "that follows the cone'). Extend Size and Position so that the sheet "
+                      "reaches around the structure as far as it should. R = 0: no cut-out.");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -569,6 +577,7 @@ namespace floe::simulation
     c.diameter = prm.get_double("Particle diameter");
     c.ice      = prm.get_bool("Ice");
     c.position = read_vector(prm, "Position");
+    c.cut_out  = read_vector(prm, "Cut-out");
     c.float_ice = prm.get_bool("Float");
     c.row_direction = prm.get("Row direction");
     c.lattice       = prm.get("Lattice");
@@ -767,6 +776,10 @@ namespace floe::simulation
     require(c.field.failure_event_gap > 0, c, "Field reference/Failure event gap",
             "must be positive: failures closer than it in time form one event (0.1 s)");
     prm.leave_subsection();
+    require(c.cut_out[2] >= 0.0, c, "Specimen/Cut-out", "the radius R must not be negative (m)");
+    if (c.cut_out[2] > 0.0)
+      require(!c.is_lab(), c, "Specimen/Cut-out",
+              "a cut-out is for a free scene's ice block (Scene/Test = none)");
     if (c.ice_thickness > 0)
       {
         require(!c.is_lab(), c, "Ice/Thickness",

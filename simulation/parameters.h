@@ -43,6 +43,9 @@ namespace floe::simulation
     double diameter = 0.02;
     bool   ice = true;                        ///< Test = none: build the ice block
     std::array<double, 3> position{{0, 0, 0}}; ///< Test = none: its lower corner (m)
+    /// Test = none: the block leaves out the spheres reaching into the
+    /// vertical cylinder of radius [2] about (x, y) = ([0], [1]); radius 0: none.
+    std::array<double, 3> cut_out{{0, 0, 0}};
 
     // Particles
     double dem_density = 900.0;

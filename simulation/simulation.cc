@@ -16,6 +16,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -87,17 +88,29 @@ namespace floe::simulation
     box.stacking_axis = 2;
     box.row_axis      = par_.row_direction == "y" ? 1 : 0;
     const bool grains = par_.lattice == "hcp grains";
-    std::size_t first = 0;
+    std::vector<Vec3> centres;
     if (grains)
       {
         particles::HcpGrains g;
         g.grain_size = par_.grain_size > 0 ? par_.grain_size : 13.0 * par_.diameter;
         g.seed       = par_.grain_seed;
-        first = particles::add_spheres(particles_, particles::hcp_grain_positions(box, g), par_.diameter,
-                                       par_.dem_density, par_.sph_mass());
+        centres      = particles::hcp_grain_positions(box, g);
       }
     else
-      first = particles::add_hcp_particles(particles_, box, par_.dem_density, par_.sph_mass());
+      centres = particles::hcp_positions(box);
+    if (par_.cut_out[2] > 0.0)
+      {
+        // Specimen/Cut-out: no sphere reaches into the cylinder.
+        const double reach = par_.cut_out[2] + 0.5 * par_.diameter;
+        centres.erase(std::remove_if(centres.begin(), centres.end(),
+                                     [&](const Vec3 &x) {
+                                       return std::hypot(x.x() - par_.cut_out[0],
+                                                         x.y() - par_.cut_out[1]) < reach;
+                                     }),
+                      centres.end());
+      }
+    const std::size_t first = particles::add_spheres(particles_, centres, par_.diameter,
+                                                     par_.dem_density, par_.sph_mass());
     // Grains: bond across the boundaries' gaps too (up to 1.15 D; the
     // second neighbours of a lattice are at 1.41 D).
     if (par_.has("bonds"))

@@ -13,16 +13,20 @@
 //    the same with the band on the far and both lateral edges (Band edges);
 //  - a block released off its floating draft bobs and settles: the energy
 //    ledger with the buoyancy potential and the drag's take closes within
-//    1% of the energy the drag took.
+//    1% of the energy the drag took;
+//  - Specimen/Cut-out leaves out exactly the lattice's spheres that would
+//    reach into its cylinder (counted from the lattice itself).
 #include "lab_support.h"
 #include "test_support.h"
 
 #include "analysis/series_file.h"
+#include "particles/hcp_lattice.h"
 #include "particles/hydrostatic_water.h"
 #include "simulation/input_error.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 using namespace floe::test;
@@ -249,5 +253,59 @@ TEST(FreeScene, IceThicknessGivesWholeHcpLayers)
   catch (const floe::simulation::InputError &e)
     {
       EXPECT_NE(std::string(e.what()).find("Ice/Thickness"), std::string::npos) << e.what();
+    }
+}
+
+TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
+{
+  // Specimen/Cut-out x, y, R: the block is the lattice less every sphere
+  // that would reach into the vertical cylinder of radius R about (x, y).
+  // Counted here from the lattice itself (particles::hcp_positions of the
+  // same box): the spheres kept are exactly those whose centre lies at
+  // least R + D/2 from the axis, none is closer, and the cut takes some
+  // but not all (a circle of R = 0.2 m about the block's front-edge centre).
+  const double D = 0.05, R = 0.2, cx = 0.5, cy = 0.2;
+  TempDir dir("cut-out");
+  const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
+                                      {{"Specimen/Cut-out", "0.5, 0.2, 0.2"},
+                                       {"Time/End time", "0.001"}},
+                                      dir);
+  std::ostringstream info;
+  Simulation sim(c, info);
+  sim.setup();
+  const auto &p = sim.particles();
+  floe::particles::HcpBox box;
+  box.lower    = floe::particles::Vec3(c.position[0], c.position[1], c.position[2]);
+  box.upper    = box.lower + floe::particles::Vec3(c.size[0], c.size[1], c.size[2]);
+  box.diameter = D;
+  const auto lattice = floe::particles::hcp_positions(box);
+  std::size_t outside = 0;
+  for (const auto &x : lattice)
+    outside += std::hypot(x.x() - cx, x.y() - cy) >= R + 0.5 * D;
+  ASSERT_GT(outside, 0u);
+  ASSERT_LT(outside, lattice.size());
+  EXPECT_EQ(p.n_particles(), outside);
+  for (std::size_t i = 0; i < p.n_particles(); ++i)
+    EXPECT_GE(std::hypot(p.position[i].x() - cx, p.position[i].y() - cy) - p.radius[i], R - 1e-12)
+      << "particle " << i;
+  // A negative radius, or a cut-out in a lab test, is refused by name.
+  for (const Overrides &o : {Overrides{{"Specimen/Cut-out", "0, 0, -1"}}})
+    try
+      {
+        read_case(source_dir + "/cases/floating-block/case.prm", o);
+        ADD_FAILURE() << "a negative cut-out radius was accepted";
+      }
+    catch (const floe::simulation::InputError &e)
+      {
+        EXPECT_EQ(e.entry(), "Specimen/Cut-out");
+      }
+  try
+    {
+      read_case(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cut-out", "0, 0, 0.1"}});
+      ADD_FAILURE() << "a cut-out in a lab test was accepted";
+    }
+  catch (const floe::simulation::InputError &e)
+    {
+      EXPECT_EQ(e.entry(), "Specimen/Cut-out");
     }
 }

@@ -314,9 +314,9 @@ namespace floe::simulation
                       "the drift as along it, whose far field keeps a radial crack from "
                       "opening the sheet into halves that move apart.");
     prm.declare_entry("Speed", "0.01", Double(0),
-                      "Speed of the moving plate or indenter (m/s); paper: 10 mm/s.");
+                      "Speed of the moving plate, indenter or grip (m/s); paper: 10 mm/s.");
     prm.declare_entry("Maximum displacement", "0.01", Double(0),
-                      "The run stops when the plate/indenter has moved this far (m).");
+                      "The run stops when the plate, indenter or grip has moved this far (m).");
     prm.declare_entry("Stop fraction", "0.5", Double(0, 1),
                       "The run stops once bonds have broken and the load has fallen below "
                       "this fraction of its peak (0: run to the maximum displacement).");

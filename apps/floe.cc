@@ -263,20 +263,18 @@ Plot it with: python3 tools/plot_lab.py <output directory>
     o << std::setprecision(4);
     if (r.test == LabTest::none)
       o << "free scene: " << sim.time() << " s simulated\n";
-    else if (r.test == LabTest::uniaxial_compression)
-      o << "uniaxial compression result\n"
-        << "  compressive modulus E_c  = " << r.compressive_modulus / 1e6 << " MPa (eq 11, fit r2 "
-        << r.fit_r2 << ")\n"
-        << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
-        << "  compressive strength     = " << r.compressive_strength / 1e6 << " MPa at strain "
-        << r.strain_at_peak << "\n";
-    else if (r.test == LabTest::uniaxial_tension)
-      o << "uniaxial tension result\n"
-        << "  tensile modulus E_t      = " << r.tensile_modulus / 1e6 << " MPa (as eq 11, fit r2 "
-        << r.fit_r2 << ")\n"
-        << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
-        << "  tensile strength         = " << r.tensile_strength / 1e6 << " MPa at strain "
-        << r.strain_at_peak << "\n";
+    else if (r.test == LabTest::uniaxial_compression || r.test == LabTest::uniaxial_tension)
+      {
+        const bool pulled = r.test == LabTest::uniaxial_tension;
+        o << (pulled ? "uniaxial tension result\n" : "uniaxial compression result\n")
+          << (pulled ? "  tensile modulus E_t      = " : "  compressive modulus E_c  = ")
+          << (pulled ? r.tensile_modulus : r.compressive_modulus) / 1e6
+          << (pulled ? " MPa (as eq 11, fit r2 " : " MPa (eq 11, fit r2 ") << r.fit_r2 << ")\n"
+          << "  Poisson's ratio          = " << r.poissons_ratio << "\n"
+          << (pulled ? "  tensile strength         = " : "  compressive strength     = ")
+          << (pulled ? r.tensile_strength : r.compressive_strength) / 1e6 << " MPa at strain "
+          << r.strain_at_peak << "\n";
+      }
     else
       o << "three-point bending result\n"
         << "  flexural modulus E_b     = " << r.flexural_modulus / 1e6 << " MPa (eq 19, fit r2 "

@@ -203,21 +203,27 @@ namespace floe::simulation
     const LinearFit fit      = fit_loading_branch(disp, load);
     res.fit_r2               = fit.r2;
     res.fit_points           = fit.n_points;
-    if (c.test == LabTest::uniaxial_compression)
+    if (c.test == LabTest::uniaxial_compression || c.test == LabTest::uniaxial_tension)
       {
-        res.compressive_strength = res.peak_load / g.area;
-        res.strain_at_peak       = res.displacement_at_peak / g.length0;
-        // eq 11: E_c = F / (eps a^2) on the linear part: slope dF/d(dl) l / a^2
-        res.compressive_modulus = fit.slope * g.length0 / g.area;
-        res.poissons_ratio = lateral_slope(g, disp, load, lateral, peak); // widens as it shortens
-      }
-    else if (c.test == LabTest::uniaxial_tension)
-      {
-        res.tensile_strength = res.peak_load / g.area;
-        res.strain_at_peak   = res.displacement_at_peak / g.length0;
-        // As eq 11: the slope dF/d(dl) over the grips' gauge length l0 and a^2.
-        res.tensile_modulus = fit.slope * g.length0 / g.area;
-        res.poissons_ratio = -lateral_slope(g, disp, load, lateral, peak); // narrows as it lengthens
+        // eq 11: E = F / (eps a^2) on the linear part, the slope dF/d(dl)
+        // times l / a^2 (tension: l the grips' gauge length).
+        const double strength = res.peak_load / g.area;
+        const double modulus  = fit.slope * g.length0 / g.area;
+        res.strain_at_peak    = res.displacement_at_peak / g.length0;
+        // Lateral strain: the specimen widens as it shortens, narrows as it lengthens.
+        const double lateral_per_axial = lateral_slope(g, disp, load, lateral, peak);
+        if (c.test == LabTest::uniaxial_compression)
+          {
+            res.compressive_strength = strength;
+            res.compressive_modulus  = modulus;
+            res.poissons_ratio       = lateral_per_axial;
+          }
+        else
+          {
+            res.tensile_strength = strength;
+            res.tensile_modulus  = modulus;
+            res.poissons_ratio   = -lateral_per_axial;
+          }
       }
     else
       {

@@ -45,20 +45,14 @@ def main():
         ax.set_xlabel("axial strain")
         ax.set_ylabel("stress (MPa)")
         lab = []
-        if "compressive_modulus" in results:
-            E = results["compressive_modulus"] / 1e6
-            lab.append(f"E_c = {E:.0f} MPa")
-            xs = [0, x[k]]
-            ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label="E_c line")
-        if "compressive_strength" in results:
-            lab.append(f"σ_c = {results['compressive_strength'] / 1e6:.3g} MPa")
-        if "tensile_modulus" in results:
-            E = results["tensile_modulus"] / 1e6
-            lab.append(f"E_t = {E:.0f} MPa")
-            xs = [0, x[k]]
-            ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label="E_t line")
-        if "tensile_strength" in results:
-            lab.append(f"σ_t = {results['tensile_strength'] / 1e6:.3g} MPa")
+        for kind, sym in (("compressive", "c"), ("tensile", "t")):
+            if f"{kind}_modulus" in results:
+                E = results[f"{kind}_modulus"] / 1e6
+                lab.append(f"E_{sym} = {E:.0f} MPa")
+                xs = [0, x[k]]
+                ax.plot(xs, [E * v for v in xs], "--", lw=0.8, color="gray", label=f"E_{sym} line")
+            if f"{kind}_strength" in results:
+                lab.append(f"σ_{sym} = {results[f'{kind}_strength'] / 1e6:.3g} MPa")
     ax.set_ylim(bottom=min(0, min(y)), top=1.15 * y[k])
     ax.set_title(title or (", ".join(lab) if lab else d))
     ax.grid(alpha=0.3)

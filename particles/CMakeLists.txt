@@ -1,5 +1,6 @@
 add_library(floe_particles
   hcp_lattice.cc
+  random_packing.cc
   neighbor_list.cc
   bond_list.cc
   pair_contacts.cc

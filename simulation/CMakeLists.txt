@@ -4,6 +4,7 @@ add_library(floe_simulation
   particle_output.cc
   surface_output.cc
   lab_analysis.cc
+  ice_packing.cc
   virtual_lab.cc
   simulation.cc
   checkpoint.cc)

@@ -187,13 +187,26 @@ namespace floe::simulation
                       "rows: with rows along x (the drift in the field cases) a crack along "
                       "the drift follows a row and one across it must zigzag; y turns the "
                       "layers by 90 degrees. The lab specimens keep rows along x.");
-    prm.declare_entry("Lattice", "hcp", Selection("hcp|hcp grains"),
-                      "Test = none: hcp, one HCP lattice (rows along Row direction); hcp "
-                      "grains, the plan cut into grains of Grain size, each an HCP lattice "
+    prm.declare_entry("Lattice", "hcp", Selection("hcp|hcp grains|random"),
+                      "hcp, one HCP lattice (rows along Row direction); hcp grains (Test = "
+                      "none only), the plan cut into grains of Grain size, each an HCP lattice "
                       "turned about z by its own random angle (particles/hcp_lattice.h), so "
                       "that cracks do not run along one lattice's rows. The grains keep "
                       "HCP's layers; their boundaries hold fewer spheres and bonds (bonded "
-                      "across gaps up to 0.15 D).");
+                      "across gaps up to 0.15 D). random, a random dense packing of the box "
+                      "(particles/random_packing.h): no rows and no boundaries, bonds every "
+                      "way; it holds fewer spheres than HCP (Packing fraction) and needs its "
+                      "own calibration (its lab specimens are random too).");
+    prm.declare_entry("Packing fraction", "0.55", Double(0.05, 0.7),
+                      "Lattice = random: solid fraction of the spheres in the box grown by "
+                      "D/2 on each face. A 3-layer sheet jams near 0.56 (HCP: 0.69); a "
+                      "fraction the box cannot hold stops with an error.");
+    prm.declare_entry("Packing seed", "1", Integer(1),
+                      "Lattice = random: seed of the random centres.");
+    prm.declare_entry("Bond gap", "0.1", Double(0, 0.5),
+                      "Lattice = random: pairs whose surfaces are closer than this times D "
+                      "are bonded, at their distance as built (0.1 D: about 6.5 bonds per "
+                      "sphere at the default fraction).");
     prm.declare_entry("Grain size", "0", Double(0),
                       "Lattice = hcp grains: the spacing of the grains' seeds (m); 0: 13 D.");
     prm.declare_entry("Grain seed", "1", Integer(1),
@@ -583,6 +596,9 @@ namespace floe::simulation
     c.lattice       = prm.get("Lattice");
     c.grain_size    = prm.get_double("Grain size");
     c.grain_seed    = unsigned(prm.get_integer("Grain seed"));
+    c.packing_fraction = prm.get_double("Packing fraction");
+    c.packing_seed     = unsigned(prm.get_integer("Packing seed"));
+    c.bond_gap         = prm.get_double("Bond gap");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");

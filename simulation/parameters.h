@@ -69,7 +69,10 @@ namespace floe::simulation
     std::string band_edges  = "far";    ///< driver band: far | far and sides
     bool   float_ice = false;      ///< start the block at its floating equilibrium
     std::string row_direction = "x"; ///< Test = none: HCP rows along x | y
-    std::string lattice = "hcp";     ///< Test = none: hcp | hcp grains
+    std::string lattice = "hcp";     ///< hcp | hcp grains (Test = none) | random
+    double      packing_fraction = 0.55; ///< random: solid fraction
+    unsigned    packing_seed = 1;        ///< random: seed of the centres
+    double      bond_gap = 0.1;          ///< random: bonded gap / D
     double      grain_size = 0.0;    ///< hcp grains: seed spacing (m); 0: 13 D
     unsigned    grain_seed = 1;
     double max_displacement  = 0.01;

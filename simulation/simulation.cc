@@ -8,6 +8,7 @@
 #include "particles/hcp_lattice.h"
 #include "particles/integrator.h"
 #include "particles/water_tank.h"
+#include "simulation/ice_packing.h"
 #include "simulation/input_error.h"
 #include "simulation/particle_output.h"
 #include "simulation/time_series.h"
@@ -87,17 +88,7 @@ namespace floe::simulation
     box.diameter      = par_.diameter;
     box.stacking_axis = 2;
     box.row_axis      = par_.row_direction == "y" ? 1 : 0;
-    const bool grains = par_.lattice == "hcp grains";
-    std::vector<Vec3> centres;
-    if (grains)
-      {
-        particles::HcpGrains g;
-        g.grain_size = par_.grain_size > 0 ? par_.grain_size : 13.0 * par_.diameter;
-        g.seed       = par_.grain_seed;
-        centres      = particles::hcp_grain_positions(box, g);
-      }
-    else
-      centres = particles::hcp_positions(box);
+    std::vector<Vec3> centres = ice_centres(par_, box);
     if (par_.cut_out[2] > 0.0)
       {
         // Specimen/Cut-out: no sphere reaches into the cylinder.
@@ -111,10 +102,8 @@ namespace floe::simulation
       }
     const std::size_t first = particles::add_spheres(particles_, centres, par_.diameter,
                                                      par_.dem_density, par_.sph_mass());
-    // Grains: bond across the boundaries' gaps too (up to 1.15 D; the
-    // second neighbours of a lattice are at 1.41 D).
     if (par_.has("bonds"))
-      particles::bond_touching_pairs(particles_, bonds_, par_.bond, first, grains ? 0.15 : 1e-6);
+      particles::bond_touching_pairs(particles_, bonds_, par_.bond, first, ice_bond_tolerance(par_));
     bonds_.finalize(particles_.n_particles());
     add_driver(first);
   }

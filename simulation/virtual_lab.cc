@@ -1,6 +1,7 @@
 #include "simulation/virtual_lab.h"
 
 #include "particles/hcp_lattice.h"
+#include "simulation/ice_packing.h"
 #include "simulation/lab_analysis.h"
 
 #include <cmath>
@@ -20,9 +21,9 @@ namespace floe::simulation
     box.diameter      = c.diameter;
     box.stacking_axis = 2;
     const std::size_t first =
-      particles::add_hcp_particles(p, box, c.dem_density, c.sph_mass());
+      particles::add_spheres(p, ice_centres(c, box), c.diameter, c.dem_density, c.sph_mass());
     if (c.has("bonds"))
-      particles::bond_touching_pairs(p, bonds, c.bond, first);
+      particles::bond_touching_pairs(p, bonds, c.bond, first, ice_bond_tolerance(c));
     bonds.finalize(p.n_particles());
 
     Vec3 lo = p.position[0], hi = p.position[0];

@@ -827,6 +827,12 @@ namespace floe::simulation
     if (c.ice_calibration != "none")
       require(c.ice_thickness > 0, c, "Ice/Thickness",
               "the calibration of a sheet needs its thickness (its L)");
+    // floe calibrate, the fitted formulas and the paper's set are all for
+    // HCP specimens: applied to a random packing they would be wrong.
+    require(c.lattice != "random" || c.ice_calibration == "none", c, "Ice/Calibration",
+            "Specimen/Lattice = random has no lab calibration (the lab's L = h specimens "
+            "are HCP); set Calibration = none and give the Bonds that "
+            "tools/calibrate_random_sheet.py CASE prints");
     prm.enter_subsection("Coupling");
     c.coupling_substeps = unsigned(prm.get_integer("Substeps"));
     c.moment_point      = read_vector(prm, "Moment point");

@@ -169,6 +169,15 @@ namespace
       EXPECT_TRUE(contains(e.what(), f)) << e.what();
     }
     {
+      // A random packing with a calibration made on HCP specimens.
+      const std::string cone = std::string(FLOE_SOURCE_DIR) + "/cases/jz20-2-cone/case.prm";
+      const InputError e = expect_input_error(
+        [&] { read_case(cone, {{"Specimen/Lattice", "random"}}); });
+      EXPECT_EQ(e.file(), cone);
+      EXPECT_EQ(e.entry(), "Ice/Calibration");
+      EXPECT_TRUE(contains(e.what(), "calibrate_random_sheet")) << e.what();
+    }
+    {
       // A tension test whose grips leave no specimen between them, and one
       // whose grips hold less than the end's layer of spheres.
       const std::string tension = std::string(FLOE_SOURCE_DIR) + "/cases/lab-tension/case.prm";

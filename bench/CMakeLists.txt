@@ -31,3 +31,10 @@ target_compile_options(floe_bench_sph_throughput PRIVATE -O3 ${FLOE_FAST_FLAGS} 
 add_executable(floe_bench_plate_added_mass plate_added_mass.cc)
 target_link_libraries(floe_bench_plate_added_mass floe_particles)
 target_compile_options(floe_bench_plate_added_mass PRIVATE -O3 ${FLOE_FAST_FLAGS} -Wall -Wextra)
+
+# The random packing's setup cost (docs/performance.md, "Random packing"):
+#   cmake --build BUILD --target floe_bench_random_packing
+#   BUILD/bench/floe_bench_random_packing
+add_executable(floe_bench_random_packing random_packing.cc)
+target_link_libraries(floe_bench_random_packing floe_particles)
+target_compile_options(floe_bench_random_packing PRIVATE -O3 ${FLOE_FAST_FLAGS} -Wall -Wextra)

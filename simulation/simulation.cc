@@ -251,6 +251,13 @@ namespace floe::simulation
     for (std::size_t k = 1; k < heights.size(); ++k)
       layers += heights[k] - heights[k - 1] > 0.25 * par_.diameter;
     a.footprint = 0.5 * std::sqrt(3.0) * par_.diameter * par_.diameter / double(layers);
+    // A random packing has no layers to count: its plan area per particle
+    // is the sheet's plan over its particle count.
+    if (par_.lattice == "random" && n_ice_ > 0)
+      {
+        a.footprint = (x1 - x0 + par_.diameter) * (y1 - y0 + par_.diameter) / double(n_ice_);
+        layers      = 0;
+      }
     // Room for the drift over the run (driver velocity x End time, on the
     // side it drifts to) and 1 m plus a cell for the lateral spread.
     const Vec3   drift = par_.end_time * Vec3(par_.pusher_velocity[0], par_.pusher_velocity[1], 0.0);
@@ -443,7 +450,8 @@ namespace floe::simulation
         o << "\n  plate added mass: " << plate_->n_cells() << " cells of " << a.cell_size
           << " m over x " << a.x_lower << " .. " << a.x_upper << ", y " << a.y_lower << " .. "
           << a.y_upper << " m; plan area per particle " << a.footprint << " m^2 ("
-          << plate_layers_ << " layers)";
+          << (plate_layers_ > 0 ? std::to_string(plate_layers_) + " layers" : std::string("random packing"))
+          << ")";
       }
     if (structure_)
       {

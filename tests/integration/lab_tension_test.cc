@@ -68,6 +68,31 @@ namespace
     EXPECT_LT(b.poissons_ratio, 0.5);
   }
 
+  TEST(LabTension, RandomPackingScalesWithTheBondsAsItsCalibrationAssumes)
+  {
+    // tools/calibrate_random_sheet.py rescales b_c to E and b_n, b_s to the
+    // strength, assuming both scale linearly as in HCP. A random packing's
+    // bonded pairs sit at gaps up to 0.1 D, and pulled apart they do not
+    // touch, so the same scaling must hold. (0.5: a 5 D wide box holds less
+    // than the sheet's 0.55.)
+    const Overrides random = {{"Specimen/Lattice", "random"}, {"Specimen/Packing fraction", "0.5"}};
+    const auto      with   = [&](Overrides o) {
+      o.insert(o.end(), random.begin(), random.end());
+      return o;
+    };
+    const LabRun base   = pull(with({}), "random-base");
+    const LabRun strong = pull(
+      with({{"Bonds/Normal strength", "1.88e6"}, {"Bonds/Shear strength", "1.88e6"}}), "random-2bn");
+    const LabRun stiff = pull(with({{"Bonds/Bond modulus", "1510e6"}}), "random-2bc");
+    const auto  &b     = base.result;
+    // Fewer bonds than HCP's: a softer specimen.
+    EXPECT_LT(b.tensile_modulus, pull({}, "hcp").result.tensile_modulus);
+    EXPECT_NEAR(strong.result.tensile_strength / b.tensile_strength, 2.0, 0.02);
+    EXPECT_NEAR(strong.result.tensile_modulus / b.tensile_modulus, 1.0, 0.01);
+    EXPECT_NEAR(stiff.result.tensile_modulus / b.tensile_modulus, 2.0, 0.02);
+    EXPECT_NEAR(stiff.result.tensile_strength / b.tensile_strength, 1.0, 0.01);
+  }
+
   TEST(LabTension, QuasiStaticStrengthDoesNotDependOnTheSpeed)
   {
     const LabRun base = pull({}, "speed-base");

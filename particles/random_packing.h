@@ -26,10 +26,17 @@ namespace floe::particles
     unsigned seed           = 1;     ///< of the random centres
     double   tolerance      = 1e-3;  ///< largest overlap left (/ D)
     unsigned max_sweeps     = 20000; ///< then throws: the box cannot hold N
+    /// Spheres with no other centre within (1 + bond_gap) D are dropped
+    /// when the overlaps are gone: a sphere the walls have pushed into a
+    /// corner away from the rest would hold no bond, float loose in the
+    /// ice and, in a grip that prescribes its mean velocity, take all of
+    /// the grip's motion by itself. Negative: keep them.
+    double   bond_gap       = 0.1;
   };
 
   /// Centres of the packing, inside the box (box.stacking_axis and
-  /// box.row_axis are not used). The same seed gives the same packing.
+  /// box.row_axis are not used), less the spheres without a neighbour
+  /// within the bond gap. The same seed gives the same packing.
   /// Throws std::runtime_error naming the solid fraction if the overlaps do
   /// not fall below the tolerance within max_sweeps.
   std::vector<Vec3> random_packing_positions(const HcpBox &box, const RandomPacking &packing);

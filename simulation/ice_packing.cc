@@ -18,6 +18,8 @@ namespace floe::simulation
         particles::RandomPacking r;
         r.solid_fraction = c.packing_fraction;
         r.seed           = c.packing_seed;
+        r.bond_gap       = c.bond_gap; // no sphere without a bond
+
         return particles::random_packing_positions(box, r);
       }
     return particles::hcp_positions(box);

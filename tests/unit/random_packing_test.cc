@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <stdexcept>
 #include <string>
@@ -98,6 +99,37 @@ namespace
     EXPECT_NEAR(f.fxx / f.fyy, 1.0, 0.05);
     const std::vector<Vec3> hcp = particles::hcp_positions(box);
     EXPECT_GT(fabric(hcp, box.diameter, 1e-6).order6, 0.99);
+  }
+
+  TEST(RandomPacking, NoSphereIsLeftWithoutABond)
+  {
+    // A JZ9-3 tension specimen (2 m x 32 D x 3 layers' height, D = 68.4 mm)
+    // whose seed-1 packing left one sphere in a corner, 1.1 D from every
+    // other: in a grip it took the grip's whole motion (docs/validation.md,
+    // "A random packing"). Every sphere kept has a neighbour within the
+    // bond gap, and the packing kept is the whole one less such spheres.
+    HcpBox box;
+    box.diameter = 0.0684;
+    box.lower    = Vec3::Zero();
+    box.upper    = Vec3(2.0, 32 * 0.0684, 2.0 * 0.0684 * std::sqrt(2.0 / 3.0));
+    particles::RandomPacking keep_all;
+    keep_all.bond_gap          = -1.0;
+    const auto          all    = particles::random_packing_positions(box, keep_all);
+    const auto          bonded = particles::random_packing_positions(box, {});
+    const double        reach  = 1.1 * box.diameter;
+    const auto has_neighbour = [&](const std::vector<Vec3> &x, std::size_t i) {
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (j != i && (x[j] - x[i]).norm() < reach)
+          return true;
+      return false;
+    };
+    std::size_t loose = 0;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      loose += !has_neighbour(all, i);
+    std::printf("  spheres without a neighbour within 1.1 D, left undropped: %zu\n", loose);
+    for (std::size_t i = 0; i < bonded.size(); ++i)
+      ASSERT_TRUE(has_neighbour(bonded, i)) << "sphere " << i << " has no bond";
+    EXPECT_EQ(bonded.size(), all.size() - loose);
   }
 
   TEST(RandomPacking, SameSeedSamePacking)

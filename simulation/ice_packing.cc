@@ -1,6 +1,9 @@
 #include "simulation/ice_packing.h"
 
 #include "particles/random_packing.h"
+#include "simulation/input_error.h"
+
+#include <stdexcept>
 
 namespace floe::simulation
 {
@@ -19,8 +22,15 @@ namespace floe::simulation
         r.solid_fraction = c.packing_fraction;
         r.seed           = c.packing_seed;
         r.bond_gap       = c.bond_gap; // no sphere without a bond
-
-        return particles::random_packing_positions(box, r);
+        try
+          {
+            return particles::random_packing_positions(box, r);
+          }
+        catch (const std::runtime_error &e)
+          {
+            // A fraction the box cannot hold: name the case and the entry.
+            throw InputError(c.file, "Specimen/Packing fraction", e.what());
+          }
       }
     return particles::hcp_positions(box);
   }

@@ -178,6 +178,21 @@ namespace
       EXPECT_TRUE(contains(e.what(), "calibrate_random_sheet")) << e.what();
     }
     {
+      // A random packing too dense for its box stops at setup, naming the
+      // case and the entry.
+      const std::string tension = std::string(FLOE_SOURCE_DIR) + "/cases/lab-tension/case.prm";
+      const floe::simulation::CaseParameters c =
+        read_case(tension, {{"Specimen/Lattice", "random"}, {"Specimen/Packing fraction", "0.7"},
+                            {"Specimen/Particle diameter", "0.05"}});
+      const InputError e = expect_input_error([&] {
+        std::ostringstream quiet;
+        floe::simulation::Simulation sim(c, quiet);
+        sim.setup();
+      });
+      EXPECT_EQ(e.file(), tension);
+      EXPECT_EQ(e.entry(), "Specimen/Packing fraction");
+    }
+    {
       // A tension test whose grips leave no specimen between them, and one
       // whose grips hold less than the end's layer of spheres.
       const std::string tension = std::string(FLOE_SOURCE_DIR) + "/cases/lab-tension/case.prm";

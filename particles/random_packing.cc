@@ -1,5 +1,7 @@
 #include "particles/random_packing.h"
 
+#include "particles/neighbor_list.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,48 +13,24 @@ namespace floe::particles
 {
   namespace
   {
-    /// The centres that have another within (1 + gap) D (a cell list of
-    /// that side over the box).
-    std::vector<Vec3> drop_loose(const std::vector<Vec3> &x, const HcpBox &box, double gap)
+    /// The centres that have another within (1 + gap) D (the project's
+    /// cell-list NeighborList: pairs closer than D + gap D).
+    std::vector<Vec3> drop_loose(const std::vector<Vec3> &x, double D, double gap)
     {
-      const double reach  = (1.0 + gap) * box.diameter;
-      const Vec3   ext    = box.upper - box.lower;
-      int          nc[3];
-      for (int d = 0; d < 3; ++d)
-        nc[d] = std::max(1, int(std::floor(ext[d] / reach)));
-      const auto cell = [&](const Vec3 &q, int d) {
-        return ext[d] > 0.0 ? std::clamp(int((q[d] - box.lower[d]) / ext[d] * nc[d]), 0, nc[d] - 1) : 0;
-      };
-      const std::size_t          n_cells = std::size_t(nc[0]) * nc[1] * nc[2];
-      std::vector<std::uint32_t> start(n_cells + 1, 0), order(x.size());
-      const auto flat = [&](int cx, int cy, int cz) { return (std::size_t(cz) * nc[1] + cy) * nc[0] + cx; };
+      ParticleStorage points;
       for (const Vec3 &q : x)
-        ++start[flat(cell(q, 0), cell(q, 1), cell(q, 2)) + 1];
-      for (std::size_t c = 0; c < n_cells; ++c)
-        start[c + 1] += start[c];
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        points.add(q, 0.5 * D, 1.0);
+      NeighborList list(gap * D);
+      list.build(points);
+      std::vector<char> bonded(x.size(), 0);
       for (std::size_t i = 0; i < x.size(); ++i)
-        order[fill[flat(cell(x[i], 0), cell(x[i], 1), cell(x[i], 2))]++] = std::uint32_t(i);
+        for (std::uint32_t k = list.row_begin(i); k < list.row_begin(i + 1); ++k)
+          bonded[i] = bonded[list.neighbor(k)] = 1;
       std::vector<Vec3> kept;
       kept.reserve(x.size());
       for (std::size_t i = 0; i < x.size(); ++i)
-        {
-          const int c0[3] = {cell(x[i], 0), cell(x[i], 1), cell(x[i], 2)};
-          bool      bonded = false;
-          for (int dz = -1; dz <= 1 && !bonded; ++dz)
-            for (int dy = -1; dy <= 1 && !bonded; ++dy)
-              for (int dx = -1; dx <= 1 && !bonded; ++dx)
-                {
-                  const int cx = c0[0] + dx, cy = c0[1] + dy, cz = c0[2] + dz;
-                  if (cx < 0 || cy < 0 || cz < 0 || cx >= nc[0] || cy >= nc[1] || cz >= nc[2])
-                    continue;
-                  const std::size_t c = flat(cx, cy, cz);
-                  for (std::uint32_t k = start[c]; k < start[c + 1] && !bonded; ++k)
-                    bonded = order[k] != i && (x[order[k]] - x[i]).norm() < reach;
-                }
-          if (bonded)
-            kept.push_back(x[i]);
-        }
+        if (bonded[i])
+          kept.push_back(x[i]);
       return kept;
     }
   } // namespace
@@ -154,7 +132,7 @@ namespace floe::particles
                   }
           }
         if (worst <= packing.tolerance * Dp)
-          return packing.bond_gap < 0.0 ? x : drop_loose(x, box, packing.bond_gap);
+          return packing.bond_gap < 0.0 ? x : drop_loose(x, D, packing.bond_gap);
         for (std::size_t i = 0; i < n; ++i)
           x[i] = (x[i] + shift[i]).cwiseMax(box.lower).cwiseMin(box.upper);
       }

@@ -20,12 +20,16 @@ Both scale linearly: E with the bond modulus b_c (in tension only the bonds
 carry load), the strength with b_n and b_s together (brittle bonds, the
 same stiffness). So the script scales b_c to the case's Ice/Compressive
 modulus and b_n, b_s to its Ice/Flexural strength, remeasures, and repeats
-until both are within 2% (at most 4 rounds). The stiffness ratio z and the
-ratio b_s/b_n are kept (--z, --shear-ratio); the compressive strength is not
-fitted (the lab's compression specimen cannot be random at this D).
+until both are within 2% (at most 4 rounds). The stiffness ratio z, the
+ratio b_s/b_n and the bonds' moment contribution beta are kept (--z,
+--shear-ratio, --beta; beta 0 by default, as floe's HCP calibration); the
+compressive strength is not fitted (the lab's compression specimen cannot be
+random at this D). A larger beta makes the bonds' bending moments count in
+their failure: the beam then needs stronger bonds for the same sigma_f, and
+the sheet is stronger in its plane for the same bending strength.
 
 Usage: calibrate_random_sheet.py CASE.prm [--set S/E=V ...] [--z Z]
-       [--shear-ratio R] [--floe PATH] [--json]
+       [--shear-ratio R] [--beta B] [--floe PATH] [--json]
 Prints the --set lines that give a run these bonds (with Ice/Calibration =
 none). About a minute.
 """
@@ -104,6 +108,10 @@ def main():
     sf_target = float(value("Flexural strength"))
     z = float(option("--z", value("Stiffness ratio", "0.64")))
     shear_ratio = float(option("--shear-ratio", "2.78"))
+    beta = float(option("--beta", "0"))
+    if not 0.0 <= beta <= 1.0:
+        sys.exit(f"calibrate_random_sheet.py: --beta {beta} is outside 0..1 "
+                 "(Bonds/Moment contribution)")
     layer = D * (2.0 / 3.0) ** 0.5
     n_layers = round((h - D) / layer) + 1
     t_box = (n_layers - 1) * layer * (1 + 1e-6) + 1e-9  # as the sheet's Size
@@ -115,7 +123,7 @@ def main():
             "Particles/Young's modulus": E_target,
             "Particles/SPH density": float(value("SPH density")),
             "Particles/DEM density": float(value("DEM density")),
-            "Bonds/Stiffness ratio": z, "Bonds/Moment contribution": 0.0}
+            "Bonds/Stiffness ratio": z, "Bonds/Moment contribution": beta}
     # Start: the HCP calibration's order of magnitude for a random packing.
     bc, bn = 1.25 * E_target, 0.83 * sf_target
     rounds = []
@@ -147,7 +155,8 @@ def main():
             ("Particles/Young's modulus", f"{E_target:g}"),
             ("Bonds/Bond modulus", f"{last['b_c_Pa']:.4g}"), ("Bonds/Stiffness ratio", f"{z:g}"),
             ("Bonds/Normal strength", f"{last['b_n_Pa']:.4g}"),
-            ("Bonds/Shear strength", f"{last['b_s_Pa']:.4g}"), ("Bonds/Moment contribution", "0"))))
+            ("Bonds/Shear strength", f"{last['b_s_Pa']:.4g}"),
+            ("Bonds/Moment contribution", f"{beta:g}"))))
     if not converged:
         sys.exit(1)
 

@@ -12,12 +12,13 @@ pi sqrt(2)/4 L_c (docs/iso.md) checks the elements. The wedges cut by the
 radial cracks in front of a cone have b0 about the cone's contact width,
 and theta the angle between two radial cracks.
 
-Each case is 800 cubic Hermite elements over 6 L_c, the far end clamped
+Each case is N cubic Hermite elements over a length of LAMBDA L_c (--elements,
+default 800, and --length, default 6), the far end clamped
 (the deflection has decayed there), the foundation's consistent matrix,
 the stress at element midpoints. numpy only.
 
 Usage: wedge_breaking_length.py [--h M] [--E PA] [--nu NU] [--rho-w KG/M3]
-       [--b0 M,M,...] [--theta DEG,DEG,...]
+       [--b0 M,M,...] [--theta DEG,DEG,...] [--elements N] [--length LAMBDA]
 Defaults: JZ20-2's h = 0.32 m and E = 1 GPa, nu 0.3, rho_w 1025, b0 0.5, 1,
 2, 4 m, theta 0 to 120 degrees. Prints, for each b0 and theta, the distance
 from the tip at which the wedge breaks.
@@ -77,6 +78,8 @@ def main():
     rho_w = float(option("--rho-w", "1025"))
     b0s = [float(v) for v in option("--b0", "0.5,1,2,4").split(",")]
     thetas = [float(v) for v in option("--theta", "0,22.5,30,45,60,90,120").split(",")]
+    n = int(option("--elements", "800"))
+    length = float(option("--length", "6"))
     D = E * h ** 3 / (12 * (1 - nu ** 2))
     k = rho_w * G
     lc = (D / k) ** 0.25
@@ -85,7 +88,7 @@ def main():
     print("breaking distance from the tip (m), wedge angle theta (deg) across:")
     print("b0 (m)  " + " ".join(f"{t:>6g}" for t in thetas))
     for b0 in b0s:
-        row = [breaking_distance(b0, t, D, k, h, lc) for t in thetas]
+        row = [breaking_distance(b0, t, D, k, h, lc, length, n) for t in thetas]
         print(f"{b0:6g}  " + " ".join(f"{r:6.2f}" for r in row))
 
 

@@ -1,4 +1,5 @@
 #include "calibration/calibration_cache.h"
+#include "simulation/fnv1a.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -23,18 +24,10 @@ namespace floe::calibration
       return s.str();
     }
 
-    /// FNV-1a, 64 bit: a stable file name, not a security hash.
+    /// A stable file name from a text (simulation/fnv1a.h: this cache's own basis).
     std::string fnv1a(const std::string &text)
     {
-      std::uint64_t h = 1469598103934665603ull;
-      for (unsigned char c : text)
-        {
-          h ^= c;
-          h *= 1099511628211ull;
-        }
-      std::ostringstream s;
-      s << std::hex << std::setw(16) << std::setfill('0') << h;
-      return s.str();
+      return fnv1a_hex(text, fnv1a_calibration_cache_basis);
     }
   } // namespace
 

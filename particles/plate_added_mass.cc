@@ -122,8 +122,23 @@ namespace floe::particles
     // (A T A + the self terms), T the cells' <1/R> with a zero diagonal.
     const double k = par_.density / (2.0 * M_PI);
     scratch_ = area_.cwiseProduct(x);
-    y.noalias() = inverse_distances_ * scratch_;
+    symmetric_product(inverse_distances_, scratch_, y);
     y = mass_.cwiseProduct(x) + k * (area_.cwiseProduct(y) + self_.cwiseProduct(x));
+  }
+
+  void PlateAddedMass::symmetric_product(const Eigen::MatrixXd &S, const Eigen::VectorXd &x,
+                                         Eigen::VectorXd &y)
+  {
+    // S is symmetric, so row i is column i, contiguous in memory: each entry
+    // of y is one dot product of its own, the same whichever thread takes
+    // it (the result does not depend on the thread count). The system is
+    // hundreds to thousands of cells, its matrices megabytes: the product
+    // is limited by memory, and two threads read it at twice the rate.
+    const long n = S.rows();
+    y.resize(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i)
+      y[i] = S.col(i).dot(x);
   }
 
   void PlateAddedMass::refactor()
@@ -132,14 +147,28 @@ namespace floe::particles
     factored_matrix_ = k * (area_.asDiagonal() * inverse_distances_ * area_.asDiagonal());
     factored_matrix_.diagonal() += mass_ + k * self_;
     factor_.compute(factored_matrix_);
+    invert_factored_matrix();
     factored_active_ = active_;
     ++n_factorizations_;
+  }
+
+  void PlateAddedMass::invert_factored_matrix()
+  {
+    // The preconditioner as an explicit inverse: each CG iteration then
+    // applies it as a symmetric product, which runs on every thread, where
+    // the factor's two triangular solves are serial. It costs about 2 n^3
+    // once per factor, against the n^2 saved in every iteration of the
+    // hundreds of steps between factors. Symmetrised, since the solve's
+    // rounding is not.
+    const long      n   = factored_matrix_.rows();
+    Eigen::MatrixXd inv = factor_.solve(Eigen::MatrixXd::Identity(n, n));
+    preconditioner_     = 0.5 * (inv + inv.transpose());
   }
 
   void PlateAddedMass::solve()
   {
     // Conjugate gradients on (diag(m) + M_a) a = F, preconditioned by the
-    // last Cholesky factor (exact when it was just computed).
+    // inverse of the last factored matrix (exact when it was just computed).
     const long n = long(active_.size());
     if (factored_active_ != active_ || factor_.info() != Eigen::Success)
       {
@@ -156,7 +185,7 @@ namespace floe::particles
     last_iterations_ = 0;
     if (r_.norm() <= target)
       return;
-    z_ = factor_.solve(r_);
+    symmetric_product(preconditioner_, r_, z_);
     d_ = z_;
     double rz = r_.dot(z_);
     for (int it = 1; it <= 100; ++it)
@@ -168,7 +197,7 @@ namespace floe::particles
         last_iterations_ = it;
         if (r_.norm() <= target)
           break;
-        z_ = factor_.solve(r_);
+        symmetric_product(preconditioner_, r_, z_);
         const double rz_new = r_.dot(z_);
         d_ = z_ + (rz_new / rz) * d_;
         rz = rz_new;
@@ -441,6 +470,7 @@ namespace floe::particles
         factored_matrix_.resize(long(nf), long(nf));
         r.get_doubles(prefix + "factored_matrix", factored_matrix_.data(), nf, nf);
         factor_.compute(factored_matrix_);
+        invert_factored_matrix();
       }
     std::vector<double> a;
     r.get(prefix + "acceleration", a);

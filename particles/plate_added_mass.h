@@ -40,9 +40,10 @@
 // not. The nodes' effective inverse mass stays symmetric and positive.
 // The solve is implicit (the added mass is many times the ice's, and an
 // explicit pressure would be unstable): conjugate gradients preconditioned
-// by a Cholesky factor of the same matrix from an earlier step. Cells once
-// covered stay in the system, so the factor is recomputed when a cell
-// joins, when more than 8 iterations were needed, or when the system is
+// by the inverse of the same matrix from an earlier step (from its Cholesky
+// factor, kept explicit so that each iteration is two parallel products).
+// Cells once covered stay in the system, so the factor is recomputed when a
+// cell joins, when more than 8 iterations were needed, or when the system is
 // rebuilt because a quarter of it is no longer covered.
 //
 // The lid is the ice cover at the surface. Ice pushed below it (a broken
@@ -146,7 +147,12 @@ namespace floe::particles
     void   extend_inverse_distances();
     void   apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y);
     void   refactor();
+    void   invert_factored_matrix();
     void   solve();
+    /// y = S x for a symmetric S, in parallel, bit-identical for any
+    /// thread count.
+    static void symmetric_product(const Eigen::MatrixXd &S, const Eigen::VectorXd &x,
+                                  Eigen::VectorXd &y);
 
     PlateAddedMassParameters par_;
     std::size_t nx_ = 0, ny_ = 0;
@@ -176,6 +182,7 @@ namespace floe::particles
     Eigen::VectorXd scratch_, mass_, rhs_, acceleration_, water_force_, r_, z_, q_, d_;
     Eigen::MatrixXd             factored_matrix_; ///< what factor_ factors
     Eigen::LLT<Eigen::MatrixXd> factor_;
+    Eigen::MatrixXd             preconditioner_; ///< the inverse of factored_matrix_
     double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
     std::size_t n_outside_ = 0, n_factorizations_ = 0, n_rebuilds_ = 0;
     int last_iterations_ = 0;

@@ -1,6 +1,7 @@
 #include "simulation/parameters.h"
 
 #include "particles/hcp_lattice.h"
+#include "simulation/fnv1a.h"
 #include "simulation/input_error.h"
 #include "simulation/parameter_file.h"
 
@@ -560,16 +561,7 @@ namespace floe::simulation
         }
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::ShortPRM);
-      // A fingerprint of the text, not a security hash.
-      std::uint64_t h = 14695981039346656037ull;
-      for (const unsigned char ch : text.str())
-        {
-          h ^= ch;
-          h *= 1099511628211ull;
-        }
-      std::ostringstream hex;
-      hex << std::hex << std::setw(16) << std::setfill('0') << h;
-      return hex.str();
+      return fnv1a_hex(text.str(), fnv1a_standard_basis);
     }
   } // namespace
 

@@ -61,6 +61,7 @@ floe_particle_test(floe_random_packing_tests unit unit/random_packing_test.cc)
 floe_particle_test(floe_critical_time_step_tests unit unit/critical_time_step_test.cc)
 floe_particle_test(floe_calibration_formulas_tests unit unit/calibration_formulas_test.cc)
 floe_particle_test(floe_surface_contact_tests unit unit/surface_contact_test.cc)
+floe_particle_test(floe_fnv1a_tests unit unit/fnv1a_test.cc)
 floe_simulation_test(floe_input_error_tests unit 1 300 unit/input_error_test.cc)
 
 # floe's own calibration (calibration/): fitted formulas against the stored

@@ -29,6 +29,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 using namespace floe;
@@ -316,4 +318,78 @@ TEST(PlateAddedMass, IceBelowTheLidIsNotTiedToTheSheet)
   bad.cell_size = 0.25, bad.footprint = 0.01, bad.lid_depth = -1.0;
   bad.x_upper = bad.y_upper = 1.0;
   EXPECT_THROW(particles::PlateAddedMass{bad}, std::invalid_argument);
+}
+
+// The solve itself, and its independence of the thread count. A floating
+// patch of 20 x 20 nodes, one at each cell centre (so each node is its
+// cell's whole column), takes a vertical force wave that changes every
+// step, so that the conjugate gradients iterate from the last step's
+// solution with the first step's preconditioner. Each step the columns'
+// accelerations a = (F + W)/m must satisfy the added-mass system: the
+// water's force W equals -(M_a a) from the operator itself (water_force)
+// to the solver's tolerance (1e-10 of |F|; checked at 1e-9). And the forces
+// on two threads are the same bits as on one (docs/reliability.md: a run
+// repeats bit for bit on any thread count).
+TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
+{
+  const double s = 0.125, m = 9.0, g = 9.81; // s exact in binary: the nodes sit on the centres
+  const int    n = 20, steps = 6;
+  const auto run = [&](int threads, double &worst_residual) {
+    omp_set_num_threads(threads);
+    particles::ParticleStorage p;
+    std::vector<std::size_t> cells;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        {
+          p.add(Vec3(s * (i + 2.5), s * (j + 2.5), 0.0), 0.05, m);
+          cells.push_back(std::size_t(i + 2) + 24 * std::size_t(j + 2));
+        }
+    p.update_inverse_masses();
+    particles::PlateAddedMassParameters a;
+    a.density   = rho_w;
+    a.cell_size = s;
+    a.footprint = s * s; // each node covers its cell
+    a.x_upper = a.y_upper = 24 * s;
+    particles::PlateAddedMass plate(a);
+    std::vector<double> forces;
+    worst_residual = 0.0;
+    for (int k = 0; k < steps; ++k)
+      {
+        p.clear_forces();
+        std::vector<double> F(p.n_particles());
+        for (std::size_t i = 0; i < p.n_particles(); ++i)
+          {
+            const Vec3 &x = p.position[i];
+            F[i] = 0.3 * m * g * std::sin(2.0 * M_PI * x.x() / 1.3 + 0.4 * k) * std::cos(x.y() / 0.7);
+            p.force[i].z() = m * g + F[i]; // the floating patch's buoyancy, and the wave
+          }
+        plate.compute(p, Vec3(0, 0, -g), p.n_particles());
+        std::vector<double> W(p.n_particles()), acc(p.n_particles());
+        double f_norm = 0.0;
+        for (std::size_t i = 0; i < p.n_particles(); ++i)
+          {
+            W[i]   = p.force[i].z() - m * g - F[i];
+            acc[i] = (F[i] + W[i]) / m;
+            f_norm += F[i] * F[i];
+            forces.push_back(p.force[i].z());
+          }
+        const auto direct = plate.water_force(cells, std::vector<double>(cells.size(), s * s), acc);
+        double r = 0.0;
+        for (std::size_t i = 0; i < p.n_particles(); ++i)
+          r += (direct[i] - W[i]) * (direct[i] - W[i]);
+        worst_residual = std::max(worst_residual, std::sqrt(r / f_norm));
+      }
+    omp_set_num_threads(1);
+    return forces;
+  };
+  double residual_1 = 0.0, residual_2 = 0.0;
+  const auto one = run(1, residual_1), two = run(2, residual_2);
+  test::report("largest |W - (-M_a a)| / |F| over the steps, 1 thread", residual_1, 0.0);
+  EXPECT_LT(residual_1, 1e-9);
+  EXPECT_LT(residual_2, 1e-9);
+  ASSERT_EQ(one.size(), two.size());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < one.size(); ++i)
+    differ += one[i] != two[i];
+  EXPECT_EQ(differ, 0u) << "forces that differ between 1 and 2 threads";
 }

@@ -251,6 +251,10 @@ Plot it with: python3 tools/plot_lab.py <output directory>
       .add("wall_time_s", wall)
       .add("particle_steps_per_s",
            sim.report().n_particles * double(sim.step_number() - sim.step_at_restart()) / wall);
+    if (const auto *water = sim.plate_added_mass())
+      j.add("plate_added_mass_cells", double(water->n_system_cells()))
+        .add("plate_added_mass_factors", double(water->n_factorizations()))
+        .add("plate_added_mass_outside", double(water->n_outside()));
     if (sim.report().sph_time_step > 0)
       j.add("sph_ds_parts", double(sim.report().n_sph_ds))
         .add("sph_water_particles", double(sim.report().n_water))
@@ -292,6 +296,19 @@ Plot it with: python3 tools/plot_lab.py <output directory>
       o << " (" << stepped << " since the checkpoint)";
     o << " in " << wall << " s (" << sim.report().n_particles * stepped / wall / 1e6
       << " M particle-steps/s)\n";
+    if (const auto *water = sim.plate_added_mass())
+      {
+        // What the added mass's solve did (docs/performance.md): its
+        // factors are its costly part, and ice outside its grid carries no
+        // added mass.
+        o << "  plate added mass: " << water->n_system_cells() << " cells in the system at the end, "
+          << water->n_factorizations() << " factors, " << water->n_rebuilds() << " rebuilds";
+        if (water->n_outside() > 0)
+          o << "; " << water->n_outside()
+            << " particles outside its grid at the last step, without the added mass (the grid "
+               "spans the sheet, its drift to Time/End time and 1 m plus a cell around it)";
+        o << "\n";
+      }
     if (sim.smallest_time_step() < sim.report().time_step)
       o << "  adaptive SPH step: down to " << sim.smallest_time_step() << " s ("
         << sim.report().time_step / sim.smallest_time_step() << " x below the start-up "

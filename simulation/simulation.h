@@ -119,6 +119,9 @@ namespace floe::simulation
     /// Ice particles (the DS nodes) are [0, n_ice()); water and boundary
     /// particles follow.
     std::size_t n_ice() const { return n_ice_; }
+    /// The water's inertia under the sheet (Water/Plate added mass), or
+    /// null without it.
+    const particles::PlateAddedMass *plate_added_mass() const { return plate_.get(); }
     double time() const { return time_; }
     /// The smallest particle step taken (below report().time_step only
     /// with Time/Adaptive SPH step).

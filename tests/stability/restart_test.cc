@@ -411,6 +411,17 @@ TEST(Restart, FinishedRunCarriedOnToALaterEndTimeIsBitIdentical)
   ASSERT_EQ(run_floe(carry_on, dir.path() / "carry-on.log", case_dir), 0);
   EXPECT_NE(read_text(dir.path() / "carry-on.log").find("restarting from"), std::string::npos);
   expect_same_output(one, two);
+  // The summary's added-mass line (cells in the system, factors, rebuilds:
+  // counters kept in the checkpoint) reads the same carried on as run at
+  // once.
+  const auto plate_line = [](const std::string &log) {
+    // The last one: the start-up report has a line of that name too.
+    const std::size_t at = log.rfind("  plate added mass: ");
+    return at == std::string::npos ? std::string() : log.substr(at, log.find('\n', at) - at);
+  };
+  const std::string at_once = plate_line(read_text(dir.path() / "one.log"));
+  EXPECT_NE(at_once.find("cells in the system at the end"), std::string::npos) << at_once;
+  EXPECT_EQ(plate_line(read_text(dir.path() / "carry-on.log")), at_once);
 }
 
 // Refused before the run, naming the case, Checkpoint/File and the

@@ -324,26 +324,26 @@ TEST(PlateAddedMass, IceBelowTheLidIsNotTiedToTheSheet)
 // patch of 20 x 20 nodes, one at each cell centre (so each node is its
 // cell's whole column), takes a vertical force wave that changes every
 // step, so that the conjugate gradients iterate from the last step's
-// solution with the first step's preconditioner. Each step the columns'
-// accelerations a = (F + W)/m must satisfy the added-mass system: the
-// water's force W equals -(M_a a) from the operator itself (water_force)
-// to the solver's tolerance (1e-10 of |F|; checked at 1e-9). And the forces
-// on two threads are the same bits as on one (docs/reliability.md: a run
-// repeats bit for bit on any thread count).
+// solution with the first step's preconditioner. Its last row is held above
+// the water for the first three steps and then lowered into it, so that 20
+// cells join a system already factored (and a new factor is taken). Each
+// step the columns' accelerations
+// a = (F + W)/m must satisfy the added-mass system: the water's force W
+// equals -(M_a a) from the operator itself (water_force) to the solver's
+// tolerance (1e-10 of |F|; checked at 1e-9). And the forces on two threads
+// are the same bits as on one (docs/reliability.md: a run repeats bit for
+// bit on any thread count).
 TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
 {
   const double s = 0.125, m = 9.0, g = 9.81; // s exact in binary: the nodes sit on the centres
-  const int    n = 20, steps = 6;
+  const int    n = 20, steps = 6, lowered_at = 3;
+  std::size_t  factors = 0, cells_at_end = 0;
   const auto run = [&](int threads, double &worst_residual) {
     omp_set_num_threads(threads);
     particles::ParticleStorage p;
-    std::vector<std::size_t> cells;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        {
-          p.add(Vec3(s * (i + 2.5), s * (j + 2.5), 0.0), 0.05, m);
-          cells.push_back(std::size_t(i + 2) + 24 * std::size_t(j + 2));
-        }
+        p.add(Vec3(s * (i + 2.5), s * (j + 2.5), j == n - 1 ? 1.0 : 0.0), 0.05, m);
     p.update_inverse_masses();
     particles::PlateAddedMassParameters a;
     a.density   = rho_w;
@@ -355,6 +355,9 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
     worst_residual = 0.0;
     for (int k = 0; k < steps; ++k)
       {
+        if (k == lowered_at)
+          for (int i = 0; i < n; ++i)
+            p.position[std::size_t(i + n * (n - 1))].z() = 0.0;
         p.clear_forces();
         std::vector<double> F(p.n_particles());
         for (std::size_t i = 0; i < p.n_particles(); ++i)
@@ -364,29 +367,38 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
             p.force[i].z() = m * g + F[i]; // the floating patch's buoyancy, and the wave
           }
         plate.compute(p, Vec3(0, 0, -g), p.n_particles());
-        std::vector<double> W(p.n_particles()), acc(p.n_particles());
-        double f_norm = 0.0;
+        std::vector<std::size_t> cells;
+        std::vector<double>      W, acc;
+        double                   f_norm = 0.0;
         for (std::size_t i = 0; i < p.n_particles(); ++i)
           {
-            W[i]   = p.force[i].z() - m * g - F[i];
-            acc[i] = (F[i] + W[i]) / m;
-            f_norm += F[i] * F[i];
             forces.push_back(p.force[i].z());
+            if (p.position[i].z() > 0.5)
+              continue; // above the water
+            const int ii = int(i) % n, jj = int(i) / n;
+            cells.push_back(std::size_t(ii + 2) + 24 * std::size_t(jj + 2));
+            W.push_back(p.force[i].z() - m * g - F[i]);
+            acc.push_back((F[i] + W.back()) / m);
+            f_norm += F[i] * F[i];
           }
         const auto direct = plate.water_force(cells, std::vector<double>(cells.size(), s * s), acc);
         double r = 0.0;
-        for (std::size_t i = 0; i < p.n_particles(); ++i)
-          r += (direct[i] - W[i]) * (direct[i] - W[i]);
+        for (std::size_t c = 0; c < cells.size(); ++c)
+          r += (direct[c] - W[c]) * (direct[c] - W[c]);
         worst_residual = std::max(worst_residual, std::sqrt(r / f_norm));
       }
+    factors      = plate.n_factorizations();
+    cells_at_end = plate.n_system_cells();
     omp_set_num_threads(1);
     return forces;
   };
   double residual_1 = 0.0, residual_2 = 0.0;
   const auto one = run(1, residual_1), two = run(2, residual_2);
   test::report("largest |W - (-M_a a)| / |F| over the steps, 1 thread", residual_1, 0.0);
+  EXPECT_EQ(factors, 2u) << "one factor at the start and one when the row joined";
   EXPECT_LT(residual_1, 1e-9);
   EXPECT_LT(residual_2, 1e-9);
+  EXPECT_EQ(cells_at_end, std::size_t(n * n)) << "the lowered row did not join";
   ASSERT_EQ(one.size(), two.size());
   std::size_t differ = 0;
   for (std::size_t i = 0; i < one.size(); ++i)

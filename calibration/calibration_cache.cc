@@ -1,7 +1,6 @@
 #include "calibration/calibration_cache.h"
 #include "simulation/fnv1a.h"
 
-#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>

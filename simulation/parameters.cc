@@ -9,9 +9,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <cmath>
-#include <cstdint>
 #include <fstream>
-#include <iomanip>
 #include <sstream>
 
 namespace floe::simulation

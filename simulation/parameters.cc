@@ -421,6 +421,12 @@ namespace floe::simulation
                       "Plate added mass: side s of the grid's square cells (m); 0: four "
                       "particle diameters. Deflections shorter than two cells get no "
                       "added mass.");
+    prm.declare_entry("Added mass margin", "1", Double(0),
+                      "Plate added mass: room the grid leaves on every side of the sheet's "
+                      "plan (m), beyond one cell and the drift over the run (driver "
+                      "velocity x End time). A sheet pushed against a structure also "
+                      "spreads sideways; ice that leaves the grid carries no added mass, "
+                      "and the run warns when it first does.");
     prm.declare_entry("Added mass depth", "0", Double(0),
                       "Plate added mass: the depth d of the lid (m). Ice whose centre is "
                       "more than d below the level (broken pieces pushed under the sheet, "
@@ -688,6 +694,7 @@ namespace floe::simulation
     c.plate_added_mass       = prm.get_bool("Plate added mass");
     c.added_mass_cell        = prm.get_double("Added mass cell size");
     c.added_mass_depth       = prm.get_double("Added mass depth");
+    c.added_mass_margin      = prm.get_double("Added mass margin");
     c.water_spacing = prm.get_double("Particle spacing");
     c.water_lower   = read_vector(prm, "Block lower");
     c.water_upper   = read_vector(prm, "Block upper");

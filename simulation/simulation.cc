@@ -259,9 +259,9 @@ namespace floe::simulation
         layers      = 0;
       }
     // Room for the drift over the run (driver velocity x End time, on the
-    // side it drifts to) and 1 m plus a cell for the lateral spread.
+    // side it drifts to) and the margin plus a cell for the lateral spread.
     const Vec3   drift = par_.end_time * Vec3(par_.pusher_velocity[0], par_.pusher_velocity[1], 0.0);
-    const double pad   = 1.0 + a.cell_size;
+    const double pad   = par_.added_mass_margin + a.cell_size;
     a.x_lower = x0 - pad + std::min(0.0, drift.x()), a.x_upper = x1 + pad + std::max(0.0, drift.x());
     a.y_lower = y0 - pad + std::min(0.0, drift.y()), a.y_upper = y1 + pad + std::max(0.0, drift.y());
     try
@@ -490,6 +490,17 @@ namespace floe::simulation
       }
   }
 
+  void Simulation::report_ice_outside_added_mass_grid()
+  {
+    const auto &a = plate_->parameters();
+    info_ << "floe: warning: at t = " << time_ << " s, " << plate_->n_outside()
+          << " particle(s) touching the water have left the plate added mass's grid (x "
+          << a.x_lower << " .. " << a.x_upper << ", y " << a.y_lower << " .. " << a.y_upper
+          << " m) and carry no added mass; widen Water/Added mass margin (now "
+          << par_.added_mass_margin << " m) to keep them in it" << std::endl;
+    reported_outside_added_mass_ = true;
+  }
+
   void Simulation::step()
   {
     // Timer section names stay within std::string's small-buffer size (15
@@ -561,6 +572,8 @@ namespace floe::simulation
         // with the water's inertia from the whole force on them.
         dealii::TimerOutput::Scope s(timers, "added mass");
         plate_->compute(particles_, gravity_, n_ice_);
+        if (plate_->n_outside() > 0 && !reported_outside_added_mass_)
+          report_ice_outside_added_mass_grid();
       }
     if (band_.n_particles() > 0)
       band_.constrain(particles_, driver_velocity(), dt_); // after every force

@@ -309,3 +309,59 @@ TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
       EXPECT_EQ(e.entry(), "Specimen/Cut-out");
     }
 }
+
+// Water/Added mass margin: a floated block carried sideways by a current
+// leaves a plate added mass's grid that has no margin, and the run warns
+// once; with a margin wider than the drift it stays in the grid. The drift
+// itself is the linear drag's: with rho_w V_sub = M (floated) the block
+// accelerates at c_lin (u - v), so it moves u (t - (1 - e^{-c_lin t})/c_lin)
+// along the current, 0.2531 m for u = 0.8 m/s, c_lin = 5 1/s, t = 0.5 s
+// (the added mass is vertical only and must not slow it).
+TEST(FreeScene, IceLeavingTheAddedMassGridIsWarnedOnceAndAWiderMarginKeepsIt)
+{
+  const double u = 0.8, c_lin = 5.0, t = 0.5;
+  const double drift = u * (t - (1.0 - std::exp(-c_lin * t)) / c_lin);
+  const auto run = [&](const std::string &margin, std::string &log, double &moved) {
+    TempDir dir("added-mass-margin-" + margin);
+    const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
+                                        {{"Specimen/Float", "true"},
+                                         {"Time/End time", std::to_string(t)},
+                                         {"Water/Current", "0, " + std::to_string(u) + ", 0"},
+                                         {"Water/Plate added mass", "true"},
+                                         {"Water/Added mass cell size", "0.1"},
+                                         {"Water/Added mass margin", margin}},
+                                        dir);
+    std::ostringstream info;
+    Simulation sim(c, info);
+    sim.setup();
+    const auto  &p  = sim.particles();
+    double       y0 = 0.0;
+    for (std::size_t i = 0; i < p.n_particles(); ++i)
+      y0 += p.position[i].y();
+    sim.run();
+    double y1 = 0.0;
+    for (std::size_t i = 0; i < p.n_particles(); ++i)
+      y1 += p.position[i].y();
+    moved = (y1 - y0) / double(p.n_particles());
+    log   = info.str();
+    return sim.plate_added_mass()->n_outside();
+  };
+  const auto count = [](const std::string &log, const std::string &what) {
+    std::size_t n = 0;
+    for (auto k = log.find(what); k != std::string::npos; k = log.find(what, k + 1))
+      ++n;
+    return n;
+  };
+  const std::string warning = "have left the plate added mass's grid";
+  std::string       log;
+  double            moved = 0.0;
+  // No margin: the grid ends one cell (0.1 m) beyond the block's side.
+  EXPECT_GT(run("0", log, moved), 0u) << "the block did not leave the grid";
+  EXPECT_NEAR(moved, drift, 0.02 * drift);
+  EXPECT_EQ(count(log, warning), 1u) << log;
+  EXPECT_NE(log.find("Water/Added mass margin (now 0 m)"), std::string::npos) << log;
+  // A margin of 0.5 m holds the 0.25 m drift.
+  EXPECT_EQ(run("0.5", log, moved), 0u);
+  EXPECT_NEAR(moved, drift, 0.02 * drift);
+  EXPECT_EQ(count(log, warning), 0u) << log;
+}

@@ -8,9 +8,12 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/utilities.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace floe::simulation
 {
@@ -540,6 +543,99 @@ namespace floe::simulation
 
   namespace
   {
+    /// Entries floe declared after its checkpoints' fingerprint took its
+    /// present form (2026-12-21), each with the value at which it repeats
+    /// what floe did before it. At that value an entry is left out of the
+    /// fingerprint, so that a checkpoint written by an older floe restarts
+    /// on this one; at any other value it is in it. A new entry that does
+    /// not change the motion at its default goes here.
+    struct EntryAddedSince
+    {
+      const char *section, *name;
+      double      unchanged;
+    };
+    constexpr EntryAddedSince entries_added_since_the_fingerprint[] = {
+      {"Water", "Added mass margin", 1.0},
+    };
+
+    /// ShortPRM text of a section's lines "set <name> = <value>": deal.II
+    /// pads each name to the longest of its section. Without the entries
+    /// above at their unchanged values, laid out as deal.II lays out the
+    /// section without them (only a section that lost an entry is laid out
+    /// again; every other line is kept as it was).
+    std::string without_entries_added_since(const std::string &text)
+    {
+      struct Entry
+      {
+        std::string indent, name, rest; ///< rest: from the '=' on
+      };
+      std::istringstream       in(text);
+      std::ostringstream       out;
+      std::vector<std::string> sections;
+      std::vector<Entry>       block;     // the current section's "set" lines
+      std::vector<std::string> raw_block; // the same, as printed
+      bool                     dropped = false;
+      const auto flush = [&]() {
+        if (dropped)
+          {
+            std::size_t width = 0;
+            for (const Entry &e : block)
+              width = std::max(width, e.name.size());
+            for (const Entry &e : block)
+              out << e.indent << "set " << e.name << std::string(width - e.name.size(), ' ') << ' '
+                  << e.rest << '\n';
+          }
+        else
+          for (const std::string &l : raw_block)
+            out << l << '\n';
+        block.clear(), raw_block.clear(), dropped = false;
+      };
+      const auto unchanged = [&](const std::string &name, const std::string &value) {
+        for (const EntryAddedSince &a : entries_added_since_the_fingerprint)
+          if (sections.size() == 1 && sections[0] == a.section && name == a.name)
+            try
+              {
+                return std::stod(value) == a.unchanged;
+              }
+            catch (const std::exception &)
+              {
+                return false;
+              }
+        return false;
+      };
+      for (std::string line; std::getline(in, line);)
+        {
+          const std::size_t first = line.find_first_not_of(' ');
+          const std::string body  = first == std::string::npos ? "" : line.substr(first);
+          const std::size_t eq    = body.find('=');
+          if (body.rfind("set ", 0) == 0 && eq != std::string::npos)
+            {
+              Entry e{line.substr(0, first), body.substr(4, eq - 4), body.substr(eq)};
+              e.name.erase(e.name.find_last_not_of(' ') + 1);
+              const std::size_t v = e.rest.find_first_not_of("= ");
+              if (unchanged(e.name, v == std::string::npos ? "" : e.rest.substr(v)))
+                {
+                  dropped = true;
+                  continue;
+                }
+              block.push_back(e);
+              raw_block.push_back(line);
+              continue;
+            }
+          flush();
+          if (body.rfind("subsection ", 0) == 0)
+            sections.push_back(body.substr(11));
+          else if (body == "end" && !sections.empty())
+            sections.pop_back();
+          out << line << '\n';
+        }
+      flush();
+      std::string result = out.str();
+      if (!text.empty() && text.back() != '\n' && !result.empty())
+        result.pop_back(); // getline dropped no newline at the end
+      return result;
+    }
+
     /// FNV-1a, 64 bits, of prm's values with the entries that do not change
     /// the motion set to fixed values first: the checkpoint settings, the
     /// thread count (the motion is bit-identical across thread counts,
@@ -565,7 +661,7 @@ namespace floe::simulation
         }
       std::ostringstream text;
       prm.print_parameters(text, ParameterHandler::ShortPRM);
-      return fnv1a_hex(text.str(), fnv1a_standard_basis);
+      return fnv1a_hex(without_entries_added_since(text.str()), fnv1a_standard_basis);
     }
   } // namespace
 

@@ -523,6 +523,27 @@ TEST(Restart, CheckpointsOfTheOldFingerprintAreTakenAtTheirOwnEndTimeOnly)
   EXPECT_NE(m.find("with its Time/End time too"), std::string::npos) << m;
 }
 
+// A floe that declares a new entry keeps the fingerprint of every case that
+// leaves it at the value that repeats the older floe's motion, so the older
+// floe's checkpoints restart on it. 1c366687a163e1e8 is the fingerprint floe
+// 8e77ca0 (before Water/Added mass margin) wrote into the checkpoint of
+// cases/floating-block/case.prm run with no entry changed that the
+// fingerprint counts (read from its meta/case_hash). It changes, rightly,
+// when that case file or a default of an entry it leaves unset changes:
+// every checkpoint of the case then changes with it.
+TEST(Restart, AnOlderFloesFingerprintHoldsWhileEntriesAddedSinceRepeatItsMotion)
+{
+  const std::string case_file = source_dir + "/cases/floating-block/case.prm";
+  const auto hash = [&](const std::vector<std::pair<std::string, std::string>> &overrides) {
+    return floe::simulation::read_case(case_file, overrides).parameter_hash;
+  };
+  EXPECT_EQ(hash({}), "1c366687a163e1e8");
+  EXPECT_EQ(hash({{"Water/Added mass margin", "1.0"}}), "1c366687a163e1e8");
+  EXPECT_NE(hash({{"Water/Added mass margin", "2"}}), "1c366687a163e1e8")
+    << "an added entry that changes the motion is not in the fingerprint";
+  EXPECT_NE(hash({{"Water/Added mass depth", "0.5"}}), "1c366687a163e1e8");
+}
+
 // The temporary file + rename sequence: a second write keeps the first as
 // .prev; a write that fails (its temporary path is taken by a directory, so
 // HDF5 cannot create it: this holds for root too, unlike a read-only

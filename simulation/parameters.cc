@@ -567,13 +567,12 @@ namespace floe::simulation
     {
       struct Entry
       {
-        std::string indent, name, rest; ///< rest: from the '=' on
+        std::string line, indent, name, rest; ///< as printed; rest: from the '=' on
       };
       std::istringstream       in(text);
       std::ostringstream       out;
       std::vector<std::string> sections;
-      std::vector<Entry>       block;     // the current section's "set" lines
-      std::vector<std::string> raw_block; // the same, as printed
+      std::vector<Entry>       block; // the current section's "set" lines
       bool                     dropped = false;
       const auto flush = [&]() {
         if (dropped)
@@ -586,9 +585,9 @@ namespace floe::simulation
                   << e.rest << '\n';
           }
         else
-          for (const std::string &l : raw_block)
-            out << l << '\n';
-        block.clear(), raw_block.clear(), dropped = false;
+          for (const Entry &e : block)
+            out << e.line << '\n';
+        block.clear(), dropped = false;
       };
       const auto unchanged = [&](const std::string &name, const std::string &value) {
         for (const EntryAddedSince &a : entries_added_since_the_fingerprint)
@@ -610,7 +609,7 @@ namespace floe::simulation
           const std::size_t eq    = body.find('=');
           if (body.rfind("set ", 0) == 0 && eq != std::string::npos)
             {
-              Entry e{line.substr(0, first), body.substr(4, eq - 4), body.substr(eq)};
+              Entry e{line, line.substr(0, first), body.substr(4, eq - 4), body.substr(eq)};
               e.name.erase(e.name.find_last_not_of(' ') + 1);
               const std::size_t v = e.rest.find_first_not_of("= ");
               if (unchanged(e.name, v == std::string::npos ? "" : e.rest.substr(v)))
@@ -619,7 +618,6 @@ namespace floe::simulation
                   continue;
                 }
               block.push_back(e);
-              raw_block.push_back(line);
               continue;
             }
           flush();

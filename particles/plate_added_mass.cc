@@ -17,6 +17,9 @@ namespace floe::particles
     constexpr int sub_cells  = 16;
     constexpr double relative_tolerance = 1e-10;
     constexpr int    refactor_after     = 8; ///< CG iterations that ask for a new factor
+    /// The most CG iterations of one solve: the dense solver's earlier
+    /// factor brings it to a few; the fft solver's circulant to tens.
+    constexpr int max_iterations_dense = 100, max_iterations_fft = 400;
 
     /// Mean of 1/|x - x'| between the unit cells [0,1]^2 and (di, dj) +
     /// [0,1]^2, by midpoint quadrature on sub_cells^2 sub-squares with each
@@ -62,6 +65,22 @@ namespace floe::particles
                                    : 1.0 / std::hypot(double(i), double(j));
           inverse_distance_[i + nx_ * j] = unit / s;
         }
+    if (par_.solver == AddedMassSolver::fft)
+      {
+        // <1/R> with a zero diagonal (the self terms are the cells' own),
+        // continued as the centres' 1/R beyond the grid's offsets.
+        convolution_ = std::make_unique<EvenKernelConvolution>(
+          nx_, ny_, [&](std::size_t di, std::size_t dj) {
+            if (di == 0 && dj == 0)
+              return 0.0;
+            if (di < nx_ && dj < ny_)
+              return inverse_distance_[di + nx_ * dj];
+            return 1.0 / (s * std::hypot(double(di), double(dj)));
+          });
+        grid_x_.assign(nx_ * ny_, 0.0);
+        grid_y_.assign(nx_ * ny_, 0.0);
+        multiplier_.assign(convolution_->n_modes(), 0.0);
+      }
     slot_.assign(nx_ * ny_, npos);
     column_mass_.assign(nx_ * ny_, 0.0);
     column_force_.assign(nx_ * ny_, 0.0);
@@ -105,7 +124,7 @@ namespace floe::particles
   {
     // The set only grows, by appending: fill the new rows and columns.
     const long old = inverse_distances_.rows(), n = long(active_.size());
-    if (old == n)
+    if (old == n || par_.solver == AddedMassSolver::fft) // the fft solver has no matrix
       return;
     inverse_distances_.conservativeResize(n, n);
     for (long a = 0; a < n; ++a)
@@ -121,9 +140,73 @@ namespace floe::particles
     // y = (diag(m) + M_a) x over the cells in the system, M_a = rho_w/(2 pi)
     // (A T A + the self terms), T the cells' <1/R> with a zero diagonal.
     const double k = par_.density / (2.0 * M_PI);
+    if (par_.solver == AddedMassSolver::fft)
+      {
+        // T (A x) as the grid's convolution, the cells outside the system zero.
+        const long n = long(active_.size());
+        std::fill(grid_x_.begin(), grid_x_.end(), 0.0);
+        for (long a = 0; a < n; ++a)
+          grid_x_[active_[std::size_t(a)]] = area_[a] * x[a];
+        convolution_->apply(grid_x_.data(), grid_y_.data());
+        y.resize(n);
+        for (long a = 0; a < n; ++a)
+          y[a] = mass_[a] * x[a] +
+                 k * (area_[a] * grid_y_[active_[std::size_t(a)]] + self_[a] * x[a]);
+        return;
+      }
     scratch_ = area_.cwiseProduct(x);
     symmetric_product(inverse_distances_, scratch_, y);
     y = mass_.cwiseProduct(x) + k * (area_.cwiseProduct(y) + self_.cwiseProduct(x));
+  }
+
+  void PlateAddedMass::precondition(const Eigen::VectorXd &r, Eigen::VectorXd &z)
+  {
+    if (par_.solver == AddedMassSolver::dense)
+      {
+        symmetric_product(preconditioner_, r, z);
+        return;
+      }
+    // z = d0 D^-1/2 C^-1 D^-1/2 r, C^-1 on the padded grid mode by mode.
+    const long n = long(active_.size());
+    std::fill(grid_x_.begin(), grid_x_.end(), 0.0);
+    for (long a = 0; a < n; ++a)
+      grid_x_[active_[std::size_t(a)]] = inverse_sqrt_diagonal_[a] * r[a];
+    convolution_->apply_multiplier(multiplier_, grid_x_.data(), grid_y_.data());
+    z.resize(n);
+    for (long a = 0; a < n; ++a)
+      z[a] = full_cell_diagonal_ * inverse_sqrt_diagonal_[a] * grid_y_[active_[std::size_t(a)]];
+  }
+
+  void PlateAddedMass::prepare_fft_solve()
+  {
+    // The uniform sheet's operator per cell, C = m I + k (s^4 T + self):
+    // m the covered cells' mass per full cell (so that a sheet of partly
+    // covered cells gets its own density), its modes m + k (s^4 T^ +
+    // 2.9732 s^3) (T^ the zero-diagonal kernel's symbol). The circulant of
+    // 1/R is positive; that of its zero-diagonal part plus the self term
+    // is too, up to the padded grid's round-off: held above m.
+    const double k = par_.density / (2.0 * M_PI), s = par_.cell_size, s2 = s * s;
+    const long   n = long(active_.size());
+    double mass = 0.0, cover = 0.0;
+    inverse_sqrt_diagonal_.resize(n);
+    for (long a = 0; a < n; ++a)
+      {
+        inverse_sqrt_diagonal_[a] = 1.0 / std::sqrt(mass_[a] + k * self_[a]);
+        if (area_[a] > 0.0)
+          mass += mass_[a], cover += area_[a] / s2;
+      }
+    const double m = cover > 0.0 ? mass / cover : par_.density * s2 * s;
+    full_cell_diagonal_ = m + k * unit_square_self * s2 * s;
+    const std::vector<double> &symbol = convolution_->symbol();
+    for (std::size_t q = 0; q < symbol.size(); ++q)
+      multiplier_[q] = 1.0 / std::max(m, full_cell_diagonal_ + k * s2 * s2 * symbol[q]);
+    // The start: the last solution where a cell was in the system, and its
+    // Jacobi value for a cell that joined since (cells join at the end; a
+    // rebuild renumbers them and starts afresh).
+    const long old = std::min<long>(acceleration_.size(), n);
+    acceleration_.conservativeResize(n);
+    for (long a = old; a < n; ++a)
+      acceleration_[a] = rhs_[a] * inverse_sqrt_diagonal_[a] * inverse_sqrt_diagonal_[a];
   }
 
   void PlateAddedMass::symmetric_product(const Eigen::MatrixXd &S, const Eigen::VectorXd &x,
@@ -169,8 +252,11 @@ namespace floe::particles
   {
     // Conjugate gradients on (diag(m) + M_a) a = F, preconditioned by the
     // inverse of the last factored matrix (exact when it was just computed).
-    const long n = long(active_.size());
-    if (factored_active_ != active_ || factor_.info() != Eigen::Success)
+    const long n   = long(active_.size());
+    const bool fft = par_.solver == AddedMassSolver::fft;
+    if (fft)
+      prepare_fft_solve();
+    else if (factored_active_ != active_ || factor_.info() != Eigen::Success)
       {
         refactor();
         acceleration_ = factor_.solve(rhs_);
@@ -185,10 +271,11 @@ namespace floe::particles
     last_iterations_ = 0;
     if (r_.norm() <= target)
       return;
-    symmetric_product(preconditioner_, r_, z_);
+    precondition(r_, z_);
     d_ = z_;
     double rz = r_.dot(z_);
-    for (int it = 1; it <= 100; ++it)
+    const int max_iterations = fft ? max_iterations_fft : max_iterations_dense;
+    for (int it = 1; it <= max_iterations; ++it)
       {
         apply_added_mass(d_, q_);
         const double alpha = rz / d_.dot(q_);
@@ -197,12 +284,12 @@ namespace floe::particles
         last_iterations_ = it;
         if (r_.norm() <= target)
           break;
-        symmetric_product(preconditioner_, r_, z_);
+        precondition(r_, z_);
         const double rz_new = r_.dot(z_);
         d_ = z_ + (rz_new / rz) * d_;
         rz = rz_new;
       }
-    if (last_iterations_ > refactor_after)
+    if (!fft && last_iterations_ > refactor_after)
       factored_active_.clear(); // the factor is stale: a new one next step
   }
 

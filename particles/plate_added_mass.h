@@ -46,6 +46,19 @@
 // cell joins, when more than 8 iterations were needed, or when the system is
 // rebuilt because a quarter of it is no longer covered.
 //
+// Or (Water/Added mass solver = fft) matrix-free: <1/R> depends only on two
+// cells' offset, so the product with M_a over the whole grid is a discrete
+// convolution, done by FFT on the grid zero-padded to twice its size
+// (particles/even_kernel_convolution.h) in O(N log N) for the grid's N
+// cells, where the dense product costs n^2 and each factor n^3 for the n
+// cells in the system (and 8 n^2 bytes). The conjugate gradients are then
+// preconditioned by the inverse of the uniform, fully covered sheet's
+// operator on the padded grid (a circulant, inverted mode by mode by the
+// same FFT), scaled by the cells' own diagonal: exact for a uniform sheet
+// covering the whole grid, and Jacobi's for a cell far from others. Both
+// solvers solve the same system to the same tolerance; the dense one is the
+// default, since every earlier run (and its checkpoints) used it.
+//
 // The lid is the ice cover at the surface. Ice pushed below it (a broken
 // piece under the sheet, rubble at a structure's toe) is a body of its own
 // in the water under the lid, not part of it: tied to a column, it would
@@ -66,15 +79,24 @@
 // v_c,new), as `water_inertia_energy` in the ledger.
 #pragma once
 
+#include "particles/even_kernel_convolution.h"
 #include "particles/particle_storage.h"
 #include "particles/state_archive.h"
 
 #include <Eigen/Dense>
 
+#include <memory>
 #include <vector>
 
 namespace floe::particles
 {
+  /// How the implicit system is solved (see the file's header).
+  enum class AddedMassSolver
+  {
+    dense, ///< the cells' dense matrix, CG preconditioned by an earlier factor
+    fft    ///< matrix-free products by FFT, CG with a circulant preconditioner
+  };
+
   struct PlateAddedMassParameters
   {
     double density   = 1025.0; ///< rho_w (kg/m^3)
@@ -85,6 +107,7 @@ namespace floe::particles
     /// level carries less of the added mass, none below 2 d (0: no limit).
     double lid_depth = 0.0;
     double x_lower = 0, y_lower = 0, x_upper = 0, y_upper = 0; ///< the grid (m)
+    AddedMassSolver solver = AddedMassSolver::dense;
   };
 
   class PlateAddedMass
@@ -146,6 +169,11 @@ namespace floe::particles
     double mean_inverse_distance(std::size_t c, std::size_t d) const;
     void   extend_inverse_distances();
     void   apply_added_mass(const Eigen::VectorXd &x, Eigen::VectorXd &y);
+    /// z = P r, the conjugate gradients' preconditioner of either solver.
+    void   precondition(const Eigen::VectorXd &r, Eigen::VectorXd &z);
+    /// The fft solver's preconditioner for this step's cells, and its
+    /// start: the last solution, new cells at their Jacobi value.
+    void   prepare_fft_solve();
     void   refactor();
     void   invert_factored_matrix();
     void   solve();
@@ -183,6 +211,15 @@ namespace floe::particles
     Eigen::MatrixXd             factored_matrix_; ///< what factor_ factors
     Eigen::LLT<Eigen::MatrixXd> factor_;
     Eigen::MatrixXd             preconditioner_; ///< the inverse of factored_matrix_
+    // The fft solver: the zero-diagonal <1/R> as a grid convolution, the
+    // grid's fields of one product, the circulant preconditioner's
+    // multiplier per mode and the cells' D^-1/2 (D the system's diagonal),
+    // and a full cell's diagonal d0 (the preconditioner is d0 D^-1/2 C^-1
+    // D^-1/2).
+    std::unique_ptr<EvenKernelConvolution> convolution_;
+    std::vector<double> grid_x_, grid_y_, multiplier_;
+    Eigen::VectorXd     inverse_sqrt_diagonal_;
+    double              full_cell_diagonal_ = 0.0;
     double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
     std::size_t n_outside_ = 0, n_factorizations_ = 0, n_rebuilds_ = 0;
     int last_iterations_ = 0;

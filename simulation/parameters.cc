@@ -430,6 +430,15 @@ namespace floe::simulation
                       "velocity x End time). A sheet pushed against a structure also "
                       "spreads sideways; ice that leaves the grid carries no added mass, "
                       "and the run warns when it first does.");
+    prm.declare_entry("Added mass solver", "dense", Selection("dense|fft"),
+                      "Plate added mass: how its implicit system is solved, to the same "
+                      "tolerance either way. dense: the system's cells' dense matrix, "
+                      "conjugate gradients preconditioned by an earlier step's factor "
+                      "(n^2 per product, n^3 per factor, 8 n^2 bytes for n cells; the "
+                      "runs before 2026-12-22). fft: matrix-free products by FFT on the "
+                      "grid and a circulant preconditioner (N log N for the grid's N "
+                      "cells): the choice for cells finer than 4 D (docs/performance.md, "
+                      "\"Plate added mass\").");
     prm.declare_entry("Added mass depth", "0", Double(0),
                       "Plate added mass: the depth d of the lid (m). Ice whose centre is "
                       "more than d below the level (broken pieces pushed under the sheet, "
@@ -552,10 +561,11 @@ namespace floe::simulation
     struct EntryAddedSince
     {
       const char *section, *name;
-      double      unchanged;
+      const char *unchanged; ///< a number (compared as one: "1" is "1.0") or a word
     };
     constexpr EntryAddedSince entries_added_since_the_fingerprint[] = {
-      {"Water", "Added mass margin", 1.0},
+      {"Water", "Added mass margin", "1"},
+      {"Water", "Added mass solver", "dense"},
     };
 
     /// ShortPRM text of a section's lines "set <name> = <value>": deal.II
@@ -592,14 +602,20 @@ namespace floe::simulation
       const auto unchanged = [&](const std::string &name, const std::string &value) {
         for (const EntryAddedSince &a : entries_added_since_the_fingerprint)
           if (sections.size() == 1 && sections[0] == a.section && name == a.name)
-            try
-              {
-                return std::stod(value) == a.unchanged;
-              }
-            catch (const std::exception &)
-              {
-                return false;
-              }
+            {
+              if (value == a.unchanged)
+                return true;
+              try
+                {
+                  std::size_t used = 0;
+                  const double v = std::stod(value, &used);
+                  return used == value.size() && v == std::stod(a.unchanged);
+                }
+              catch (const std::exception &)
+                {
+                  return false;
+                }
+            }
         return false;
       };
       for (std::string line; std::getline(in, line);)
@@ -789,6 +805,7 @@ namespace floe::simulation
     c.added_mass_cell        = prm.get_double("Added mass cell size");
     c.added_mass_depth       = prm.get_double("Added mass depth");
     c.added_mass_margin      = prm.get_double("Added mass margin");
+    c.added_mass_solver      = prm.get("Added mass solver");
     c.water_spacing = prm.get_double("Particle spacing");
     c.water_lower   = read_vector(prm, "Block lower");
     c.water_upper   = read_vector(prm, "Block upper");

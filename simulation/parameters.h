@@ -100,6 +100,8 @@ namespace floe::simulation
     /// Plate added mass: the grid's room beyond the sheet's plan on every
     /// side, besides one cell and the drift over the run (m).
     double added_mass_margin = 1.0;
+    /// Plate added mass: "dense" or "fft" (particles::AddedMassSolver).
+    std::string added_mass_solver = "dense";
     std::array<double, 3> water_lower{{0, 0, 0}}, water_upper{{0, 0, 0}};
     std::array<double, 3> tank_lower{{0, 0, 0}}, tank_upper{{0, 0, 0}};
     int tank_layers = 3;

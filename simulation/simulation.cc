@@ -235,6 +235,8 @@ namespace floe::simulation
     a.level     = par_.water.level;
     a.cell_size = par_.added_mass_cell > 0 ? par_.added_mass_cell : 4.0 * par_.diameter;
     a.lid_depth = par_.added_mass_depth;
+    a.solver    = par_.added_mass_solver == "fft" ? particles::AddedMassSolver::fft
+                                                  : particles::AddedMassSolver::dense;
     // The plan area per particle of an HCP stack: (sqrt 3/2) D^2 per sphere
     // of a layer, shared by the layers (counted as the distinct heights).
     std::vector<double> heights;
@@ -451,7 +453,7 @@ namespace floe::simulation
           << " m over x " << a.x_lower << " .. " << a.x_upper << ", y " << a.y_lower << " .. "
           << a.y_upper << " m; plan area per particle " << a.footprint << " m^2 ("
           << (plate_layers_ > 0 ? std::to_string(plate_layers_) + " layers" : std::string("random packing"))
-          << ")";
+          << "); " << par_.added_mass_solver << " solver";
       }
     if (structure_)
       {

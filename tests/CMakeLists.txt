@@ -138,6 +138,7 @@ floe_particle_test(floe_sph_tests unit unit/sph_test.cc)
 floe_particle_test(floe_sph_density_diffusion_tests unit unit/sph_density_diffusion_test.cc)
 floe_particle_test(floe_hydrostatic_water_tests unit unit/hydrostatic_water_test.cc)
 floe_particle_test(floe_plate_added_mass_tests unit unit/plate_added_mass_test.cc)
+floe_particle_test(floe_even_kernel_convolution_tests unit unit/even_kernel_convolution_test.cc)
 # The water scenes at a coarse resolution (integration) and at twice it
 # (slow): one source each, FLOE_SLOW picks the resolution's tests.
 floe_particle_test(floe_water_column_tests integration integration/water_column_test.cc)

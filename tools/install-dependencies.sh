@@ -7,6 +7,7 @@ packages=(
   libdeal.ii-dev          # deal.II 9.4 with Trilinos, p4est, HDF5, gmsh, MPI
   libarpack2-dev          # ARPACK: the structure's natural modes (libdeal.ii-dev pulls it too)
   libeigen3-dev libhdf5-dev libhdf5-openmpi-dev
+  libfftw3-dev            # FFTW: the plate added mass's grid products
   gmsh libgmsh-dev
   libgtest-dev googletest
   python3 python3-numpy python3-matplotlib python3-h5py   # plots (tools/)

@@ -339,6 +339,21 @@ TEST(Restart, KilledPlateAddedMassRunRestartedIsBitIdentical)
                    "particles_00008.vtu", "restart-plate", false);
 }
 
+// The same with the fft solver (Water/Added mass solver = fft): no factor,
+// the last solution is its start, and its preconditioner is made afresh
+// each step from the state.
+TEST(Restart, KilledPlateAddedMassFftRunRestartedIsBitIdentical)
+{
+  kill_and_restart(source_dir + "/cases/floating-block/case.prm",
+                   {"Time/End time=1", "Output/Snapshot interval=0.05",
+                    "Checkpoint/Interval=0.3", "Loading/Pusher velocity=0.2, 0, 0",
+                    "Loading/Pusher ramp time=0.2", "Loading/Driver=band",
+                    "Loading/Band depth=0.06", "Water/Added mass coefficient=0",
+                    "Water/Plate added mass=true", "Water/Added mass cell size=0.1",
+                    "Water/Added mass solver=fft"},
+                   "particles_00008.vtu", "restart-plate-fft", false);
+}
+
 // A finished run carried on to a later End time (--restart with another
 // Time/End time, which the case's fingerprint leaves out) ends bit-identical
 // to the run made to that End time at once. The floating block with the
@@ -542,6 +557,11 @@ TEST(Restart, AnOlderFloesFingerprintHoldsWhileEntriesAddedSinceRepeatItsMotion)
   EXPECT_NE(hash({{"Water/Added mass margin", "2"}}), "1c366687a163e1e8")
     << "an added entry that changes the motion is not in the fingerprint";
   EXPECT_NE(hash({{"Water/Added mass depth", "0.5"}}), "1c366687a163e1e8");
+  EXPECT_EQ(hash({{"Water/Added mass solver", "dense"}}), "1c366687a163e1e8");
+  EXPECT_NE(hash({{"Water/Added mass solver", "fft"}}), "1c366687a163e1e8")
+    << "the fft solver's motion differs from the dense one's in the round-off";
+  EXPECT_EQ(hash({{"Water/Added mass margin", "1"}, {"Water/Added mass solver", "dense"}}),
+            "1c366687a163e1e8");
 }
 
 // The temporary file + rename sequence: a second write keeps the first as

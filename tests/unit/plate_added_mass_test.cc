@@ -22,6 +22,8 @@
 //  - The energy the water takes equals the work its force does, and a
 //    floating block's mechanical energy plus it is conserved within the
 //    integrator's error (0.5% of the initial heave energy).
+//  - Both solvers (dense, fft) solve the same system: the same forces to
+//    the solve's tolerance, the same heave.
 #include "particles/bond_list.h"
 #include "particles/hcp_lattice.h"
 #include "particles/plate_added_mass.h"
@@ -136,7 +138,8 @@ namespace
   /// A 12 x 14-row x 3-layer block of D = 0.1 m floating in still water,
   /// lifted 3 mm from its equilibrium and released; the period of its mean
   /// height over two cycles.
-  Heave heave(bool with_plate, double cell = 0.0)
+  Heave heave(bool with_plate, double cell = 0.0,
+              particles::AddedMassSolver solver = particles::AddedMassSolver::dense)
   {
     const double D = 0.1, r = 0.5 * D, s_layer = D * std::sqrt(2.0 / 3.0), g = 9.81;
     const int    layers = 3;
@@ -186,6 +189,7 @@ namespace
         pa.level     = w.level;
         pa.cell_size = cell;
         pa.footprint = footprint;
+        pa.solver    = solver;
         pa.x_lower = x0 - 1.0, pa.x_upper = x1 + 1.0, pa.y_lower = y0 - 1.0, pa.y_upper = y1 + 1.0;
         sc.plate = std::make_unique<particles::PlateAddedMass>(pa);
       }
@@ -249,6 +253,13 @@ TEST(PlateAddedMass, FloatingBlockHeavesWithTheWatersInertia)
   test::report("largest energy error / heave energy", plate.energy_error, 0.0);
   EXPECT_GT(plate.water_energy_peak, 0.5);
   EXPECT_LT(plate.energy_error, 0.005);
+  // The fft solver solves the same system to the same tolerance: the same
+  // heave (1e-6 of the period, far below the 2% the model is held to). On
+  // the coarse cells: on a grid this small the dense products are cheaper.
+  const Heave fft = heave(true, 0.3, particles::AddedMassSolver::fft);
+  test::report("heave period, fft solver, cells of 0.3 m (s)", fft.period, coarse.period);
+  EXPECT_NEAR(fft.period, coarse.period, 1e-6 * coarse.period);
+  EXPECT_LT(fft.energy_error, 0.005);
 }
 
 // A piece pushed below the lid is a body of its own (Water/Added mass
@@ -332,13 +343,16 @@ TEST(PlateAddedMass, IceBelowTheLidIsNotTiedToTheSheet)
 // equals -(M_a a) from the operator itself (water_force) to the solver's
 // tolerance (1e-10 of |F|; checked at 1e-9). And the forces on two threads
 // are the same bits as on one (docs/reliability.md: a run repeats bit for
-// bit on any thread count).
+// bit on any thread count). Both solvers (Water/Added mass solver): the
+// fft one, matrix-free, takes no factor, and its forces equal the dense
+// one's to the tolerance (checked at 1e-8 of the largest).
 TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
 {
   const double s = 0.125, m = 9.0, g = 9.81; // s exact in binary: the nodes sit on the centres
   const int    n = 20, steps = 6, lowered_at = 3;
   std::size_t  factors = 0, cells_at_end = 0;
-  const auto run = [&](int threads, double &worst_residual) {
+  int          iterations = 0;
+  const auto run = [&](int threads, double &worst_residual, particles::AddedMassSolver solver) {
     omp_set_num_threads(threads);
     particles::ParticleStorage p;
     for (int j = 0; j < n; ++j)
@@ -350,6 +364,7 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
     a.cell_size = s;
     a.footprint = s * s; // each node covers its cell
     a.x_upper = a.y_upper = 24 * s;
+    a.solver              = solver;
     particles::PlateAddedMass plate(a);
     std::vector<double> forces;
     worst_residual = 0.0;
@@ -367,6 +382,7 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
             p.force[i].z() = m * g + F[i]; // the floating patch's buoyancy, and the wave
           }
         plate.compute(p, Vec3(0, 0, -g), p.n_particles());
+        iterations = std::max(iterations, plate.last_iterations());
         std::vector<std::size_t> cells;
         std::vector<double>      W, acc;
         double                   f_norm = 0.0;
@@ -392,16 +408,39 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
     omp_set_num_threads(1);
     return forces;
   };
-  double residual_1 = 0.0, residual_2 = 0.0;
-  const auto one = run(1, residual_1), two = run(2, residual_2);
-  test::report("largest |W - (-M_a a)| / |F| over the steps, 1 thread", residual_1, 0.0);
-  EXPECT_EQ(factors, 2u) << "one factor at the start and one when the row joined";
-  EXPECT_LT(residual_1, 1e-9);
-  EXPECT_LT(residual_2, 1e-9);
-  EXPECT_EQ(cells_at_end, std::size_t(n * n)) << "the lowered row did not join";
-  ASSERT_EQ(one.size(), two.size());
-  std::size_t differ = 0;
-  for (std::size_t i = 0; i < one.size(); ++i)
-    differ += one[i] != two[i];
-  EXPECT_EQ(differ, 0u) << "forces that differ between 1 and 2 threads";
+  std::vector<double> dense;
+  for (const auto solver : {particles::AddedMassSolver::dense, particles::AddedMassSolver::fft})
+    {
+      const bool fft = solver == particles::AddedMassSolver::fft;
+      SCOPED_TRACE(fft ? "fft solver" : "dense solver");
+      double residual_1 = 0.0, residual_2 = 0.0;
+      iterations = 0;
+      const auto one = run(1, residual_1, solver), two = run(2, residual_2, solver);
+      test::report(std::string("largest |W - (-M_a a)| / |F| over the steps, 1 thread, ") +
+                     (fft ? "fft" : "dense") + " solver",
+                   residual_1, 0.0);
+      test::report(std::string("most CG iterations of a solve, ") + (fft ? "fft" : "dense") + " solver",
+                   iterations, 0.0);
+      EXPECT_EQ(factors, fft ? 0u : 2u) << "dense: one factor at the start and one when the row joined";
+      EXPECT_LT(residual_1, 1e-9);
+      EXPECT_LT(residual_2, 1e-9);
+      EXPECT_EQ(cells_at_end, std::size_t(n * n)) << "the lowered row did not join";
+      ASSERT_EQ(one.size(), two.size());
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < one.size(); ++i)
+        differ += one[i] != two[i];
+      EXPECT_EQ(differ, 0u) << "forces that differ between 1 and 2 threads";
+      if (!fft)
+        {
+          dense = one;
+          continue;
+        }
+      ASSERT_EQ(one.size(), dense.size());
+      double largest = 0.0, worst = 0.0;
+      for (std::size_t i = 0; i < one.size(); ++i)
+        largest = std::max(largest, std::abs(dense[i])),
+        worst   = std::max(worst, std::abs(one[i] - dense[i]));
+      test::report("largest |fft - dense| node force / largest force", worst / largest, 0.0);
+      EXPECT_LT(worst, 1e-8 * largest);
+    }
 }

@@ -267,9 +267,11 @@ namespace floe::particles
     q_.resize(n);
     apply_added_mass(acceleration_, q_);
     r_.noalias() = rhs_ - q_;
-    const double target = relative_tolerance * rhs_.norm();
+    const double f_norm = rhs_.norm(), target = relative_tolerance * f_norm;
     last_iterations_ = 0;
-    if (r_.norm() <= target)
+    last_converged_  = r_.norm() <= target;
+    last_relative_residual_ = f_norm > 0.0 ? r_.norm() / f_norm : 0.0;
+    if (last_converged_)
       return;
     precondition(r_, z_);
     d_ = z_;
@@ -282,13 +284,15 @@ namespace floe::particles
         acceleration_.noalias() += alpha * d_;
         r_.noalias() -= alpha * q_;
         last_iterations_ = it;
-        if (r_.norm() <= target)
+        last_converged_  = r_.norm() <= target;
+        if (last_converged_)
           break;
         precondition(r_, z_);
         const double rz_new = r_.dot(z_);
         d_ = z_ + (rz_new / rz) * d_;
         rz = rz_new;
       }
+    last_relative_residual_ = r_.norm() / f_norm;
     if (!fft && last_iterations_ > refactor_after)
       factored_active_.clear(); // the factor is stale: a new one next step
   }

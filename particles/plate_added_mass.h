@@ -152,6 +152,10 @@ namespace floe::particles
     /// note), and the conjugate-gradient iterations of the last solve.
     std::size_t n_factorizations() const { return n_factorizations_; }
     int         last_iterations() const { return last_iterations_; }
+    /// Whether the last solve reached its tolerance (10^-10 of |F|) within
+    /// its iterations, and its relative residual |F - S a|/|F|.
+    bool        last_converged() const { return last_converged_; }
+    double      last_relative_residual() const { return last_relative_residual_; }
     /// How often the system was rebuilt from the covered cells (a drifting
     /// sheet leaves cells behind).
     std::size_t n_rebuilds() const { return n_rebuilds_; }
@@ -223,5 +227,7 @@ namespace floe::particles
     double energy_taken_ = 0.0, total_force_ = 0.0, old_power_ = 0.0;
     std::size_t n_outside_ = 0, n_factorizations_ = 0, n_rebuilds_ = 0;
     int last_iterations_ = 0;
+    bool   last_converged_ = true;
+    double last_relative_residual_ = 0.0;
   };
 } // namespace floe::particles

@@ -492,6 +492,18 @@ namespace floe::simulation
       }
   }
 
+  void Simulation::report_unconverged_added_mass_solve()
+  {
+    // The solve goes on from where it stopped (the next step starts from
+    // this solution); a residual well below 1e-3 is harmless, one near 1 is
+    // not, so the warning gives it.
+    info_ << "floe: warning: at t = " << time_ << " s, the plate added mass's solve stopped "
+          << "after " << plate_->last_iterations() << " iterations with a relative residual of "
+          << plate_->last_relative_residual() << ", short of its 1e-10 (Water/Added mass solver = "
+          << par_.added_mass_solver << "; this is reported once a run)" << std::endl;
+    reported_unconverged_added_mass_ = true;
+  }
+
   void Simulation::report_ice_outside_added_mass_grid()
   {
     const auto &a = plate_->parameters();
@@ -576,6 +588,8 @@ namespace floe::simulation
         plate_->compute(particles_, gravity_, n_ice_);
         if (plate_->n_outside() > 0 && !reported_outside_added_mass_)
           report_ice_outside_added_mass_grid();
+        if (!plate_->last_converged() && !reported_unconverged_added_mass_)
+          report_unconverged_added_mass_solve();
       }
     if (band_.n_particles() > 0)
       band_.constrain(particles_, driver_velocity(), dt_); // after every force

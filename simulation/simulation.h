@@ -135,6 +135,8 @@ namespace floe::simulation
     void build_water();
     void build_plate_added_mass();
     void report_ice_outside_added_mass_grid();
+    /// Once per run: a plate added mass solve stopped short of its tolerance.
+    void report_unconverged_added_mass_solve();
     void build_structure();
     void add_driver(std::size_t first);
     particles::Vec3 driver_velocity() const; ///< Loading/Pusher velocity, ramped, at mid-step
@@ -169,6 +171,7 @@ namespace floe::simulation
     bool reported_far_particles_ = false; ///< the far-fragment note is printed once
     /// Ice outside the plate added mass's grid is warned about once.
     bool reported_outside_added_mass_ = false;
+    bool reported_unconverged_added_mass_ = false;
     particles::ParticleStorage  particles_;
     particles::BondList         bonds_;
     particles::NeighborList     neighbors_;

@@ -383,6 +383,8 @@ TEST(PlateAddedMass, SolvesTheSystemTheSameOnAnyThreadCount)
           }
         plate.compute(p, Vec3(0, 0, -g), p.n_particles());
         iterations = std::max(iterations, plate.last_iterations());
+        EXPECT_TRUE(plate.last_converged()) << "step " << k;
+        EXPECT_LE(plate.last_relative_residual(), 1e-10) << "step " << k;
         std::vector<std::size_t> cells;
         std::vector<double>      W, acc;
         double                   f_norm = 0.0;

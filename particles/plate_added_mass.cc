@@ -144,10 +144,8 @@ namespace floe::particles
       {
         // T (A x) as the grid's convolution, the cells outside the system zero.
         const long n = long(active_.size());
-        std::fill(grid_x_.begin(), grid_x_.end(), 0.0);
-        for (long a = 0; a < n; ++a)
-          grid_x_[active_[std::size_t(a)]] = area_[a] * x[a];
-        convolution_->apply(grid_x_.data(), grid_y_.data());
+        scratch_ = area_.cwiseProduct(x);
+        grid_product(scratch_, convolution_->symbol());
         y.resize(n);
         for (long a = 0; a < n; ++a)
           y[a] = mass_[a] * x[a] +
@@ -168,13 +166,19 @@ namespace floe::particles
       }
     // z = d0 D^-1/2 C^-1 D^-1/2 r, C^-1 on the padded grid mode by mode.
     const long n = long(active_.size());
-    std::fill(grid_x_.begin(), grid_x_.end(), 0.0);
-    for (long a = 0; a < n; ++a)
-      grid_x_[active_[std::size_t(a)]] = inverse_sqrt_diagonal_[a] * r[a];
-    convolution_->apply_multiplier(multiplier_, grid_x_.data(), grid_y_.data());
+    scratch_ = inverse_sqrt_diagonal_.cwiseProduct(r);
+    grid_product(scratch_, multiplier_);
     z.resize(n);
     for (long a = 0; a < n; ++a)
       z[a] = full_cell_diagonal_ * inverse_sqrt_diagonal_[a] * grid_y_[active_[std::size_t(a)]];
+  }
+
+  void PlateAddedMass::grid_product(const Eigen::VectorXd &v, const std::vector<double> &multiplier)
+  {
+    std::fill(grid_x_.begin(), grid_x_.end(), 0.0);
+    for (long a = 0; a < v.size(); ++a)
+      grid_x_[active_[std::size_t(a)]] = v[a];
+    convolution_->apply_multiplier(multiplier, grid_x_.data(), grid_y_.data());
   }
 
   void PlateAddedMass::prepare_fft_solve()

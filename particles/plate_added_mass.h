@@ -178,6 +178,9 @@ namespace floe::particles
     /// The fft solver's preconditioner for this step's cells, and its
     /// start: the last solution, new cells at their Jacobi value.
     void   prepare_fft_solve();
+    /// grid_y_ = the padded grid's circulant with `multiplier` per mode
+    /// applied to v, a field on the cells in the system (zero elsewhere).
+    void   grid_product(const Eigen::VectorXd &v, const std::vector<double> &multiplier);
     void   refactor();
     void   invert_factored_matrix();
     void   solve();

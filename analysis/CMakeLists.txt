@@ -5,6 +5,7 @@
 # The HDF5 is deal.II's MPI-parallel one, whose header includes mpi.h.
 find_package(MPI REQUIRED COMPONENTS C)
 add_library(floe_analysis ice_load_analysis.cc failure_events.cc dynamic_amplification.cc
+  replica_statistics.cc
   series_file.cc)
 target_include_directories(floe_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(floe_analysis PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -17,6 +17,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -60,14 +61,18 @@ commands:
                             mean peak, period from peaks and spectrum, structure
                             response, measured and ISO 19906 beside); floe run
                             prints it at the end; writes ice_load_analysis.json
-  study CASE.prm --diameters D1,D2,... | --vary "Section/Entry=v1,v2,..." [--out DIR]
+  study CASE.prm --diameters D1,D2,... | --vary "Section/Entry=v1,v2,..." [--seeds S1,S2,...] [--out DIR]
                             what accuracy costs in time: the field case once per
                             value (diameters recalibrated through subsection Ice),
                             one table of particles, steps, wall time, maximum load,
                             period and errors against the measurement
                             (DIR/study.md, study.csv; default DIR output/study);
                             entries that change together are joined by '&', values
-                            that are lists separated by ';' (docs/validation.md)
+                            that are lists separated by ';' (docs/validation.md);
+                            --seeds runs every value once per packing seed
+                            (random or grain lattices) and adds each value's
+                            mean, deviation and change in standard errors
+                            (DIR/study_means.csv); alone, it replicates the case
   info CASE.prm             effects, particle and bond counts, critical time step,
                             steps and an estimated wall time, without running
   calibrate --Ec PA --sigma-c PA --sigma-b PA --L M --D M [--mu MU] [--rho-sph RHO]
@@ -150,6 +155,33 @@ Plot it with: python3 tools/plot_lab.py <output directory>
                 if (eq == std::string::npos)
                   throw std::invalid_argument("--set expects Section/Entry=value, got '" + v + "'");
                 o.overrides.emplace_back(v.substr(0, eq), v.substr(eq + 1));
+              }
+          }
+        else if (a == "--seeds")
+          {
+            if (k + 1 >= argc)
+              throw std::invalid_argument("--seeds needs a value");
+            std::stringstream in(argv[++k]);
+            for (std::string item; std::getline(in, item, ',');)
+              {
+                std::size_t used = 0;
+                long        seed = 0;
+                try
+                  {
+                    seed = std::stol(item, &used);
+                  }
+                catch (const std::exception &)
+                  {
+                    used = 0;
+                  }
+                if (used == 0 || item.find_first_not_of(' ', used) != std::string::npos || seed < 1)
+                  throw std::invalid_argument("--seeds takes positive integers separated by ',' "
+                                              "(--seeds 1,2,3), got '" + item + "'");
+                if (std::find(o.study.seeds.begin(), o.study.seeds.end(), unsigned(seed)) !=
+                    o.study.seeds.end())
+                  throw std::invalid_argument("--seeds: seed " + item +
+                                              " is given twice; each replica needs its own seed");
+                o.study.seeds.push_back(unsigned(seed));
               }
           }
         else if (a == "--diameters" || a == "--vary" || a == "--out")

@@ -22,9 +22,16 @@ namespace floe::apps
     std::vector<std::string> values;   ///< its values (parts joined by '&'), one run each
     std::string directory;             ///< where the runs and the table go
     int threads = -1;
+    /// Replicas: every value is run once per seed of the sheet's packing
+    /// (Specimen/Packing seed, or Grain seed for HCP grains), and the table
+    /// of means gives each value's mean, deviation and standard error and
+    /// the change between consecutive values in standard errors. Empty: one
+    /// run per value. With seeds and no values, the case itself is replicated.
+    std::vector<unsigned> seeds;
   };
 
   /// Run the study; prints progress and the table, writes DIR/study.csv and
-  /// DIR/study.md. Returns the process exit code.
+  /// DIR/study.md (with seeds also the table of means, DIR/study_means.csv).
+  /// Returns the process exit code.
   int study_command(const StudyOptions &o, int argc, char **argv);
 } // namespace floe::apps

@@ -93,6 +93,12 @@ floe_simulation_test(floe_restart_tests stability 1 300 stability/restart_test.c
 target_compile_definitions(floe_restart_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
 add_dependencies(floe_restart_tests floe)
 
+# floe study --seeds: replicas of a field case over its packing's seed, in
+# child processes (a 1.2 m sheet against the cone for 40 ms, twice).
+floe_simulation_test(floe_study_tests integration 1 300 integration/study_test.cc)
+target_compile_definitions(floe_study_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
+add_dependencies(floe_study_tests floe)
+
 # Free scenes with the field-case drivers (floating start, pusher).
 floe_simulation_test(floe_free_scene_tests integration 1 300 integration/free_scene_test.cc)
 target_link_libraries(floe_free_scene_tests floe_analysis)
@@ -163,7 +169,7 @@ gtest_discover_tests(floe_iso_tests
 # Ice-load history analysis (analysis/): maximum, peaks, period, failure
 # events; milliseconds.
 add_executable(floe_analysis_tests unit/ice_load_analysis_test.cc unit/failure_events_test.cc
-  unit/dynamic_amplification_test.cc)
+  unit/dynamic_amplification_test.cc unit/replica_statistics_test.cc)
 target_link_libraries(floe_analysis_tests PRIVATE floe_analysis GTest::gtest_main)
 gtest_discover_tests(floe_analysis_tests
   DISCOVERY_TIMEOUT 60

@@ -1,0 +1,169 @@
+// floe study --seeds (docs/validation.md, "The width of the random sheet
+// with the water's inertia"): a field case replicated over its packing's
+// seed. The binary runs as a user runs it, in a child process, on a 1.2 m
+// square random sheet driven into the JZ20-2 cone for 40 ms, so that each
+// replica carries a load. Each seed must build its own packing, and the
+// table of means must hold the runs' mean and sample deviation (for two
+// runs a and b: (a + b) / 2 and |a - b| / sqrt 2). A lattice without a seed
+// and bad seed lists are refused before anything runs.
+#include "floe_process.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace
+{
+  namespace fs = std::filesystem;
+  using floe::test::read_text;
+  using floe::test::spawn_floe;
+
+  const std::string source_dir = FLOE_SOURCE_DIR;
+  const std::string cone_case  = source_dir + "/cases/jz20-2-cone/case.prm";
+
+  struct TempDir
+  {
+    fs::path path;
+    explicit TempDir(const std::string &tag)
+      : path(fs::temp_directory_path() / ("floe-" + tag + "-" + std::to_string(::getpid())))
+    {
+      fs::remove_all(path);
+      fs::create_directories(path);
+    }
+    ~TempDir()
+    {
+      std::error_code ec;
+      fs::remove_all(path, ec);
+    }
+  };
+
+  int run_floe(const std::vector<std::string> &args, const fs::path &log, const fs::path &cwd)
+  {
+    const pid_t pid    = spawn_floe(args, log, cwd);
+    int         status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+  /// A CSV file as rows of named fields (no quoted commas in these files'
+  /// numbers; the quoted value column is kept with its quotes stripped).
+  std::vector<std::map<std::string, std::string>> read_csv(const fs::path &file)
+  {
+    std::ifstream in(file);
+    std::string   line;
+    std::vector<std::string> names;
+    std::vector<std::map<std::string, std::string>> rows;
+    auto split = [](const std::string &l) {
+      std::vector<std::string> f;
+      std::string              cur;
+      bool                     quoted = false;
+      for (char ch : l)
+        if (ch == '"')
+          quoted = !quoted;
+        else if (ch == ',' && !quoted)
+          f.push_back(cur), cur.clear();
+        else
+          cur += ch;
+      f.push_back(cur);
+      return f;
+    };
+    if (std::getline(in, line))
+      names = split(line);
+    while (std::getline(in, line))
+      {
+        const auto f = split(line);
+        std::map<std::string, std::string> row;
+        for (std::size_t k = 0; k < names.size() && k < f.size(); ++k)
+          row[names[k]] = f[k];
+        rows.push_back(row);
+      }
+    return rows;
+  }
+
+  /// The small random sheet meeting the cone: its front 1 cm from the
+  /// cone's waterline as in the case, pushed at 1 m/s after a 5 ms ramp.
+  std::vector<std::string> small_sheet(const std::string &lattice)
+  {
+    // A packing fraction of 0.5: a box this small cannot hold the field
+    // sheets' 0.55 against its walls.
+    return {"--set", "Specimen/Lattice=" + lattice, "--set", "Ice/Calibration=none",
+            "--set", "Specimen/Packing fraction=0.5",
+            "--set", "Specimen/Size=1.2, 1.2, 0.1986", "--set",
+            "Specimen/Position=-2.813, -0.6, 15.35", "--set", "Loading/Pusher velocity=1, 0, 0",
+            "--set", "Loading/Pusher ramp time=0.005", "--set", "Time/End time=0.04",
+            "--set", "Output/Snapshot interval=0", "--set", "Field reference/Hold time=0.005",
+            "--threads", "1"};
+  }
+} // namespace
+
+TEST(StudyReplicas, EachSeedBuildsItsOwnPackingAndTheMeansAreTheRuns)
+{
+  TempDir dir("study-seeds");
+  std::vector<std::string> args = {"study", cone_case, "--seeds", "1,2", "--out",
+                                   (dir.path / "study").string()};
+  for (const auto &a : small_sheet("random"))
+    args.push_back(a);
+  const int rc = run_floe(args, dir.path / "study.log", dir.path);
+  ASSERT_EQ(rc, 0) << read_text(dir.path / "study.log");
+  const auto runs = read_csv(dir.path / "study" / "study.csv");
+  ASSERT_EQ(runs.size(), 2u) << read_text(dir.path / "study" / "study.md");
+  EXPECT_EQ(runs[0].at("seed"), "1");
+  EXPECT_EQ(runs[1].at("seed"), "2");
+  EXPECT_TRUE(fs::exists(dir.path / "study" / "case-seed1" / "series.h5"));
+  EXPECT_TRUE(fs::exists(dir.path / "study" / "case-seed2" / "series.h5"));
+  // Both sheets loaded the cone, and two packings of the same box meet it
+  // with different spheres, so their maxima differ (the same seed twice
+  // repeats a run bit for bit: tests/stability/determinism_test.cc).
+  const double a = std::stod(runs[0].at("max_load_N")), b = std::stod(runs[1].at("max_load_N"));
+  EXPECT_GT(a, 0);
+  EXPECT_GT(b, 0);
+  EXPECT_NE(a, b);
+  const auto means = read_csv(dir.path / "study" / "study_means.csv");
+  ASSERT_EQ(means.size(), 1u);
+  EXPECT_EQ(means[0].at("runs"), "2");
+  EXPECT_NEAR(std::stod(means[0].at("max_mean_N")), (a + b) / 2, 1e-6 * (a + b));
+  EXPECT_NEAR(std::stod(means[0].at("max_sd_N")), std::abs(a - b) / std::sqrt(2.0),
+              1e-6 * (a + b));
+  EXPECT_NEAR(std::stod(means[0].at("max_se_N")), std::abs(a - b) / 2, 1e-6 * (a + b));
+}
+
+TEST(StudyReplicas, LatticeWithoutASeedAndBadSeedListsAreRefusedBeforeAnyRun)
+{
+  TempDir dir("study-refused");
+  struct Refusal
+  {
+    std::string seeds, lattice, named;
+  };
+  for (const Refusal &r : {Refusal{"1,2", "hcp", "Specimen/Lattice"},
+                           Refusal{"0,1", "random", "positive integers"},
+                           Refusal{"1,x", "random", "positive integers"},
+                           Refusal{"2,2", "random", "given twice"}})
+    {
+      const fs::path out = dir.path / ("out-" + r.lattice + "-" + std::to_string(r.seeds.size()) +
+                                       r.named.substr(0, 3));
+      std::vector<std::string> args = {"study", cone_case, "--seeds", r.seeds, "--out",
+                                       out.string()};
+      for (const auto &a : small_sheet(r.lattice))
+        args.push_back(a);
+      const fs::path log = dir.path / "refused.log";
+      EXPECT_NE(run_floe(args, log, dir.path), 0) << r.seeds << " on " << r.lattice;
+      const std::string text = read_text(log);
+      EXPECT_NE(text.find(r.named), std::string::npos) << text;
+      if (r.lattice == "hcp")
+        {
+          EXPECT_NE(text.find("case.prm"), std::string::npos) << text;
+        }
+      // Nothing ran: no run's folder and no table.
+      EXPECT_FALSE(fs::exists(out / "case-seed1")) << text;
+      EXPECT_FALSE(fs::exists(out / "study.csv")) << text;
+    }
+}

@@ -128,6 +128,63 @@ namespace floe::apps
           last_held = h;
         }
     }
+
+    /// The study's tables over the runs done so far: study.csv, study.md and,
+    /// with replicas, study_means.csv. Written after every run, so a long
+    /// study that is stopped keeps the rows of the runs it finished; the
+    /// markdown says how many of the planned runs it holds. Returns study.md.
+    std::string write_tables(const std::vector<StudyRow> &rows, std::size_t planned,
+                             const StudyOptions &o, const std::string &entry,
+                             const simulation::CaseParameters &last)
+    {
+      const double P = last.field.measured_maximum_load, T = last.field.measured_period;
+      std::ofstream csv(o.directory + "/study.csv");
+      csv << "value,diameter_m,layers,particles,bonds,steps,time_step_s,wall_s,calibration_s,"
+             "max_load_N,held_max_N,hold_time_s,mean_peak_N,period_peaks_s,period_spectrum_s,peaks,"
+             "measured_max_load_N,measured_period_s,seed\n"
+          << std::setprecision(8);
+      const bool         replicas = !o.seeds.empty();
+      const std::string  column   = entry.empty() ? std::string("case") : entry;
+      std::ostringstream md;
+      md << "Study of `" << column << "` on `" << o.file << "` (`floe study`"
+         << (replicas ? ", replicas over the packing's seed" : "") << "); measured: " << P / 1e3
+         << " kN, " << T << " s.\n\n"
+         << "| " << column << (replicas ? " | seed" : "") << " | D (mm) | layers | particles | steps | wall (s) | max load (kN) | "
+            "error | held " << last.field.hold_time * 1e3 << " ms (kN) | mean peak (kN) | "
+            "period, peaks (s) | period, spectrum (s) | error (peaks) |\n"
+         << (replicas ? "|---" : "") << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto &r : rows)
+        {
+          const auto &h = r.report.horizontal;
+          csv << '"' << r.value << '"' << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
+              << r.bonds << ',' << r.steps << ',' << r.time_step << ',' << r.wall << ','
+              << r.calibration_wall << ',' << h.maximum << ',' << h.held_maximum << ','
+              << r.hold_time << ',' << h.mean_peak << ','
+              << h.period_from_peaks << ',' << h.period_from_spectrum << ',' << h.peaks.size()
+              << ',' << P << ',' << T << ',' << r.seed << '\n';
+          md << std::setprecision(4) << "| " << (r.value.empty() ? "as given" : r.value);
+          if (replicas)
+            md << " | " << r.seed;
+          md << " | " << r.diameter * 1e3 << " | "
+             << r.layers << " | " << r.particles << " | " << r.steps << " | " << std::fixed
+             << std::setprecision(0) << r.wall << std::defaultfloat << std::setprecision(4) << " | "
+             << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | "
+             << h.held_maximum / 1e3 << " | " << h.mean_peak / 1e3 << " | ";
+          // As the run's summary: no period from fewer than three peaks.
+          if (h.periodic())
+            md << h.period_from_peaks << " | " << h.period_from_spectrum << " | "
+               << relative_error(h.period_from_peaks, T) << " |\n";
+          else
+            md << "not periodic (" << h.peaks.size() << " peaks) | - | - |\n";
+        }
+      if (replicas)
+        write_means(rows, entry, o.directory, P, md);
+      if (rows.size() < planned)
+        md << "\nThis table holds " << rows.size() << " of the study's " << planned
+           << " planned runs: the study is still running, or it stopped before the others.\n";
+      std::ofstream(o.directory + "/study.md") << md.str();
+      return md.str();
+    }
   } // namespace
 
   int study_command(const StudyOptions &o, int argc, char **argv)
@@ -179,6 +236,7 @@ namespace floe::apps
         plan.push_back(p);
       }
     const std::vector<unsigned> seeds = o.seeds.empty() ? std::vector<unsigned>{0} : o.seeds;
+    const std::size_t planned = plan.size() * seeds.size();
     for (const PlannedValue &p : plan)
       {
         const std::string &value = p.value, &seeded = p.seeded;
@@ -222,53 +280,13 @@ namespace floe::apps
             row.hold_time = c.field.hold_time;
             rows.push_back(row);
             last = c;
+            write_tables(rows, planned, o, entry, last);
           }
       }
 
-    const double P = last.field.measured_maximum_load, T = last.field.measured_period;
-    std::ofstream csv(o.directory + "/study.csv");
-    csv << "value,diameter_m,layers,particles,bonds,steps,time_step_s,wall_s,calibration_s,"
-           "max_load_N,held_max_N,hold_time_s,mean_peak_N,period_peaks_s,period_spectrum_s,peaks,"
-           "measured_max_load_N,measured_period_s,seed\n"
-        << std::setprecision(8);
-    const bool         replicas = !o.seeds.empty();
-    const std::string  column   = entry.empty() ? std::string("case") : entry;
-    std::ostringstream md;
-    md << "Study of `" << column << "` on `" << o.file << "` (`floe study`"
-       << (replicas ? ", replicas over the packing's seed" : "") << "); measured: " << P / 1e3
-       << " kN, " << T << " s.\n\n"
-       << "| " << column << (replicas ? " | seed" : "") << " | D (mm) | layers | particles | steps | wall (s) | max load (kN) | "
-          "error | held " << last.field.hold_time * 1e3 << " ms (kN) | mean peak (kN) | "
-          "period, peaks (s) | period, spectrum (s) | error (peaks) |\n"
-       << (replicas ? "|---" : "") << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto &r : rows)
-      {
-        const auto &h = r.report.horizontal;
-        csv << '"' << r.value << '"' << ',' << r.diameter << ',' << r.layers << ',' << r.particles << ','
-            << r.bonds << ',' << r.steps << ',' << r.time_step << ',' << r.wall << ','
-            << r.calibration_wall << ',' << h.maximum << ',' << h.held_maximum << ','
-            << r.hold_time << ',' << h.mean_peak << ','
-            << h.period_from_peaks << ',' << h.period_from_spectrum << ',' << h.peaks.size()
-            << ',' << P << ',' << T << ',' << r.seed << '\n';
-        md << std::setprecision(4) << "| " << (r.value.empty() ? "as given" : r.value);
-        if (replicas)
-          md << " | " << r.seed;
-        md << " | " << r.diameter * 1e3 << " | "
-           << r.layers << " | " << r.particles << " | " << r.steps << " | " << std::fixed
-           << std::setprecision(0) << r.wall << std::defaultfloat << std::setprecision(4) << " | "
-           << h.maximum / 1e3 << " | " << relative_error(h.maximum, P) << " | "
-           << h.held_maximum / 1e3 << " | " << h.mean_peak / 1e3 << " | ";
-        // As the run's summary: no period from fewer than three peaks.
-        if (h.periodic())
-          md << h.period_from_peaks << " | " << h.period_from_spectrum << " | "
-             << relative_error(h.period_from_peaks, T) << " |\n";
-        else
-          md << "not periodic (" << h.peaks.size() << " peaks) | - | - |\n";
-      }
-    if (replicas)
-      write_means(rows, entry, o.directory, P, md);
-    std::ofstream(o.directory + "/study.md") << md.str();
-    std::cout << "\n" << md.str() << "\nwritten: " << o.directory << "/study.csv, "
+    const std::string md = write_tables(rows, planned, o, entry, last);
+    const bool replicas = !o.seeds.empty();
+    std::cout << "\n" << md << "\nwritten: " << o.directory << "/study.csv, "
               << (replicas ? o.directory + "/study_means.csv, " : std::string())
               << o.directory << "/study.md (plot: python3 tools/plot_study.py " << o.directory
               << ")\n";

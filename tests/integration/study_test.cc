@@ -5,7 +5,8 @@
 // replica carries a load. Each seed must build its own packing, and the
 // table of means must hold the runs' mean and sample deviation (for two
 // runs a and b: (a + b) / 2 and |a - b| / sqrt 2). A lattice without a seed
-// and bad seed lists are refused before anything runs.
+// and bad seed lists are refused before anything runs. A study that stops
+// keeps the rows of the runs it finished.
 #include "floe_process.h"
 
 #include <gtest/gtest.h>
@@ -166,4 +167,31 @@ TEST(StudyReplicas, LatticeWithoutASeedAndBadSeedListsAreRefusedBeforeAnyRun)
       EXPECT_FALSE(fs::exists(out / "case-seed1")) << text;
       EXPECT_FALSE(fs::exists(out / "study.csv")) << text;
     }
+}
+
+// A study keeps the rows of the runs it finished: its tables are written
+// after every run. Here the second replica cannot create its directory (a
+// file stands in its place), so the study stops there with an error; the
+// first replica's row must be in study.csv and study.md must say that it
+// holds one of two planned runs.
+TEST(StudyReplicas, AStudyThatStopsKeepsTheRowsOfItsFinishedRuns)
+{
+  TempDir dir("study-stopped");
+  fs::create_directories(dir.path / "study");
+  std::ofstream(dir.path / "study" / "case-seed2") << "not a directory\n";
+  std::vector<std::string> args = {"study", cone_case, "--seeds", "1,2", "--out",
+                                   (dir.path / "study").string()};
+  for (const auto &a : small_sheet("random"))
+    args.push_back(a);
+  const int rc = run_floe(args, dir.path / "study.log", dir.path);
+  const std::string log = read_text(dir.path / "study.log");
+  EXPECT_NE(rc, 0) << log;
+  EXPECT_NE(log.find("case-seed2"), std::string::npos) << log;
+  const auto runs = read_csv(dir.path / "study" / "study.csv");
+  ASSERT_EQ(runs.size(), 1u) << log;
+  EXPECT_EQ(runs[0].at("seed"), "1");
+  EXPECT_GT(std::stod(runs[0].at("max_load_N")), 0);
+  const std::string md = read_text(dir.path / "study" / "study.md");
+  EXPECT_NE(md.find("holds 1 of the study's 2 planned runs"), std::string::npos) << md;
+  EXPECT_EQ(read_csv(dir.path / "study" / "study_means.csv").size(), 1u);
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -1010,6 +1011,24 @@ namespace floe::simulation
     require(c.safety_factor > 0, c, "Time/Safety factor", "must be in (0, 1]");
     require(c.series_interval > 0, c, "Output/Series interval", "must be positive (s)");
     require(!c.output_directory.empty(), c, "Output/Directory", "must not be empty");
+    {
+      // The run creates the directory and its parents; a file in their
+      // place would stop it only at its first output, so it is named here.
+      std::error_code ec;
+      for (std::filesystem::path p = c.output_directory; !p.empty(); p = p.parent_path())
+        {
+          if (std::filesystem::exists(p, ec))
+            {
+              require(std::filesystem::is_directory(p, ec), c, "Output/Directory",
+                      "'" + c.output_directory + "' cannot be created: '" + p.string() +
+                        "' exists and is not a directory; move that file or choose another "
+                        "Output/Directory");
+              break;
+            }
+          if (p == p.parent_path())
+            break;
+        }
+    }
     if (c.test == LabTest::three_point_bending)
       {
         require(c.span < c.size[0], c, "Loading/Span",

@@ -171,7 +171,8 @@ TEST(StudyReplicas, LatticeWithoutASeedAndBadSeedListsAreRefusedBeforeAnyRun)
 
 // A study keeps the rows of the runs it finished: its tables are written
 // after every run. Here the second replica cannot create its directory (a
-// file stands in its place), so the study stops there with an error; the
+// file stands in its place), so the study stops there with an input error
+// naming Output/Directory; the
 // first replica's row must be in study.csv and study.md must say that it
 // holds one of two planned runs.
 TEST(StudyReplicas, AStudyThatStopsKeepsTheRowsOfItsFinishedRuns)
@@ -186,7 +187,8 @@ TEST(StudyReplicas, AStudyThatStopsKeepsTheRowsOfItsFinishedRuns)
   const int rc = run_floe(args, dir.path / "study.log", dir.path);
   const std::string log = read_text(dir.path / "study.log");
   EXPECT_NE(rc, 0) << log;
-  EXPECT_NE(log.find("case-seed2"), std::string::npos) << log;
+  EXPECT_NE(log.find("case-seed2' exists and is not a directory"), std::string::npos) << log;
+  EXPECT_NE(log.find("Output/Directory"), std::string::npos) << log;
   const auto runs = read_csv(dir.path / "study" / "study.csv");
   ASSERT_EQ(runs.size(), 1u) << log;
   EXPECT_EQ(runs[0].at("seed"), "1");

@@ -149,6 +149,30 @@ namespace
     }
   }
 
+  TEST(InputErrors, OutputDirectoryBlockedByAFileIsNamedBeforeTheRun)
+  {
+    TempDir dir;
+    const std::string f = dir.write("ok.prm", case_text());
+    const std::string blocker = dir.write("results", "a file, not a directory\n");
+    // The directory itself, or one of its parents, is a file.
+    for (const std::string &out : {blocker, blocker + "/run-1"})
+      {
+        const InputError e =
+          expect_input_error([&] { read_case(f, Overrides{{"Output/Directory", out}}); });
+        EXPECT_TRUE(contains(e.what(), "Output/Directory")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "'" + blocker + "' exists and is not a directory"))
+          << e.what();
+      }
+    // A directory that does not exist yet, under one that does, is fine:
+    // the run creates it.
+    EXPECT_NO_THROW(read_case(f, Overrides{{"Output/Directory", dir.path() + "/new/run-1"}}));
+    // The file is left as it was.
+    std::ifstream in(blocker);
+    std::string   line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "a file, not a directory");
+  }
+
   TEST(InputErrors, PhysicallyInconsistentValuesNameFileAndEntry)
   {
     TempDir dir;

@@ -237,6 +237,7 @@ namespace floe::apps
       }
     const std::vector<unsigned> seeds = o.seeds.empty() ? std::vector<unsigned>{0} : o.seeds;
     const std::size_t planned = plan.size() * seeds.size();
+    std::string md; // study.md as the last run left it
     for (const PlannedValue &p : plan)
       {
         const std::string &value = p.value, &seeded = p.seeded;
@@ -280,11 +281,10 @@ namespace floe::apps
             row.hold_time = c.field.hold_time;
             rows.push_back(row);
             last = c;
-            write_tables(rows, planned, o, entry, last);
+            md = write_tables(rows, planned, o, entry, last);
           }
       }
 
-    const std::string md = write_tables(rows, planned, o, entry, last);
     const bool replicas = !o.seeds.empty();
     std::cout << "\n" << md << "\nwritten: " << o.directory << "/study.csv, "
               << (replicas ? o.directory + "/study_means.csv, " : std::string())

@@ -543,6 +543,16 @@ namespace floe::simulation
       return a;
     }
 
+    /// The path itself or its nearest ancestor that exists; empty if none
+    /// does (a relative path whose first component is new).
+    std::filesystem::path nearest_existing(std::filesystem::path p)
+    {
+      std::error_code ec;
+      while (!p.empty() && !std::filesystem::exists(p, ec) && p != p.parent_path())
+        p = p.parent_path();
+      return p;
+    }
+
     void require(bool ok, const CaseParameters &c, const std::string &entry,
                  const std::string &message)
     {
@@ -1011,24 +1021,14 @@ namespace floe::simulation
     require(c.safety_factor > 0, c, "Time/Safety factor", "must be in (0, 1]");
     require(c.series_interval > 0, c, "Output/Series interval", "must be positive (s)");
     require(!c.output_directory.empty(), c, "Output/Directory", "must not be empty");
-    {
-      // The run creates the directory and its parents; a file in their
-      // place would stop it only at its first output, so it is named here.
-      std::error_code ec;
-      for (std::filesystem::path p = c.output_directory; !p.empty(); p = p.parent_path())
-        {
-          if (std::filesystem::exists(p, ec))
-            {
-              require(std::filesystem::is_directory(p, ec), c, "Output/Directory",
-                      "'" + c.output_directory + "' cannot be created: '" + p.string() +
-                        "' exists and is not a directory; move that file or choose another "
-                        "Output/Directory");
-              break;
-            }
-          if (p == p.parent_path())
-            break;
-        }
-    }
+    // The run creates the directory and its parents; a file in their place
+    // would stop it only at its first output, so it is named here.
+    if (const auto blocker = nearest_existing(c.output_directory);
+        !blocker.empty() && !std::filesystem::is_directory(blocker))
+      require(false, c, "Output/Directory",
+              "'" + c.output_directory + "' cannot be created: '" + blocker.string() +
+                "' exists and is not a directory; move that file or choose another "
+                "Output/Directory");
     if (c.test == LabTest::three_point_bending)
       {
         require(c.span < c.size[0], c, "Loading/Span",

@@ -172,9 +172,8 @@ TEST(StudyReplicas, LatticeWithoutASeedAndBadSeedListsAreRefusedBeforeAnyRun)
 // A study keeps the rows of the runs it finished: its tables are written
 // after every run. Here the second replica cannot create its directory (a
 // file stands in its place), so the study stops there with an input error
-// naming Output/Directory; the
-// first replica's row must be in study.csv and study.md must say that it
-// holds one of two planned runs.
+// naming Output/Directory; the first replica's row must be in study.csv and
+// study.md must say that it holds one of two planned runs.
 TEST(StudyReplicas, AStudyThatStopsKeepsTheRowsOfItsFinishedRuns)
 {
   TempDir dir("study-stopped");

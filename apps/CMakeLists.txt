@@ -1,4 +1,4 @@
-add_executable(floe floe.cc calibrate_command.cc structure_command.cc iso_command.cc field_report.cc study_command.cc)
+add_executable(floe floe.cc calibrate_command.cc structure_command.cc iso_command.cc field_report.cc study_command.cc replicas_command.cc)
 target_include_directories(floe PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(floe floe_calibration floe_simulation floe_structure floe_iso floe_analysis)
 deal_ii_setup_target(floe)

@@ -12,6 +12,7 @@
 #include "calibration/case_calibration.h"
 #include "calibration/lab_calibration.h"
 #include "apps/iso_command.h"
+#include "apps/replicas_command.h"
 
 #include <deal.II/base/mpi.h>
 
@@ -73,6 +74,11 @@ commands:
                             (random or grain lattices) and adds each value's
                             mean, deviation and change in standard errors
                             (DIR/study_means.csv); alone, it replicates the case
+  replicas --group LABEL RUN_DIR|kN,kN,... [--group ...] [--quantity max|held|mean-peak]
+           [--band LO,HI] [--out FILE.md]
+                            statistics over replica runs (floe replicas --help):
+                            each group's mean, deviation, interval and runs in a
+                            band, Welch's t test between groups, one-way ANOVA
   info CASE.prm             effects, particle and bond counts, critical time step,
                             steps and an estimated wall time, without running
   calibrate --Ec PA --sigma-c PA --sigma-b PA --L M --D M [--mu MU] [--rho-sph RHO]
@@ -354,6 +360,8 @@ int main(int argc, char **argv)
     {
       if (argc > 1 && !std::strcmp(argv[1], "iso")) // parses its own options
         return floe::apps::iso_command(argc, argv);
+      if (argc > 1 && !std::strcmp(argv[1], "replicas")) // parses its own options
+        return floe::apps::replicas_command(argc, argv);
       const Options o = parse(argc, argv);
       for (int k = 1; k < argc; ++k)
         {

@@ -89,6 +89,7 @@ namespace floe::apps
             "error | change | in se | held, mean (kN) | sd (kN) | change | in se |\n"
          << "|---|---|---|---|---|---|---|---|---|---|---|\n";
       analysis::SampleStatistics last_max, last_held;
+      std::vector<std::vector<double>> all_maxima;
       for (std::size_t k = 0; k < values.size(); ++k)
         {
           std::vector<double> maxima, held;
@@ -126,7 +127,37 @@ namespace floe::apps
              << " |\n";
           last_max  = m;
           last_held = h;
+          all_maxima.push_back(maxima);
         }
+      // The tests a registered criterion over the values needs (floe
+      // replicas prints the same for runs of several studies).
+      std::ostringstream tests;
+      for (std::size_t k = 1; k < all_maxima.size(); ++k)
+        {
+          const auto a = analysis::statistics_of(all_maxima[k - 1]),
+                     b = analysis::statistics_of(all_maxima[k]);
+          if (a.n < 2 || b.n < 2 || !(a.standard_error + b.standard_error > 0))
+            continue;
+          const auto w = analysis::welch_test(a, b);
+          tests << "\n- maximum, " << (values[k - 1].empty() ? "as given" : values[k - 1])
+                << " -> " << values[k] << ": Welch's t = " << std::fixed << std::setprecision(2)
+                << w.t << " on " << std::setprecision(1) << w.degrees_of_freedom
+                << " degrees of freedom, two-sided p = " << std::setprecision(3) << w.p_two_sided;
+        }
+      if (all_maxima.size() >= 2)
+        try
+          {
+            const auto a = analysis::one_way_anova(all_maxima);
+            tests << "\n- maximum, one-way analysis of variance over the " << all_maxima.size()
+                  << " values: F = " << std::fixed << std::setprecision(3) << a.f << " on ("
+                  << a.df_between << ", " << a.df_within << ") degrees of freedom, p = " << a.p;
+          }
+        catch (const std::invalid_argument &)
+          {
+            // a value with one run and no spread yet: nothing to test
+          }
+      if (!tests.str().empty())
+        md << "\nTests of the maxima between values:\n" << tests.str() << "\n";
     }
 
     /// The study's tables over the runs done so far: study.csv, study.md and,

@@ -99,6 +99,17 @@ floe_simulation_test(floe_study_tests integration 1 300 integration/study_test.c
 target_compile_definitions(floe_study_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
 add_dependencies(floe_study_tests floe)
 
+# floe replicas: statistics over replica runs (run directories or numbers),
+# in child processes; milliseconds.
+add_executable(floe_replicas_tests integration/replicas_test.cc)
+target_include_directories(floe_replicas_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_compile_definitions(floe_replicas_tests PRIVATE FLOE_BINARY="$<TARGET_FILE:floe>")
+target_link_libraries(floe_replicas_tests PRIVATE GTest::gtest_main)
+add_dependencies(floe_replicas_tests floe)
+gtest_discover_tests(floe_replicas_tests
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS "integration" TIMEOUT 60)
+
 # Free scenes with the field-case drivers (floating start, pusher).
 floe_simulation_test(floe_free_scene_tests integration 1 300 integration/free_scene_test.cc)
 target_link_libraries(floe_free_scene_tests floe_analysis)

@@ -8,6 +8,7 @@ packages=(
   libarpack2-dev          # ARPACK: the structure's natural modes (libdeal.ii-dev pulls it too)
   libeigen3-dev libhdf5-dev libhdf5-openmpi-dev
   libfftw3-dev            # FFTW: the plate added mass's grid products
+  libboost-dev            # Boost.Math (t and F distributions: floe replicas), Boost.PropertyTree (JSON); libdeal.ii-dev pulls it too
   gmsh libgmsh-dev
   libgtest-dev googletest
   python3 python3-numpy python3-matplotlib python3-h5py   # plots (tools/)

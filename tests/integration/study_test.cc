@@ -196,3 +196,41 @@ TEST(StudyReplicas, AStudyThatStopsKeepsTheRowsOfItsFinishedRuns)
   EXPECT_NE(md.find("holds 1 of the study's 2 planned runs"), std::string::npos) << md;
   EXPECT_EQ(read_csv(dir.path / "study" / "study_means.csv").size(), 1u);
 }
+
+// Two values, two packings each: study.md tests the values' maxima against
+// each other. The test recomputes Welch's t from study.csv's maxima by the
+// textbook formula, (mean_b - mean_a) / sqrt(s_a^2/2 + s_b^2/2), and with
+// two runs per value the analysis of variance's F is that t squared (equal
+// sizes: the pooled and Welch standard errors agree).
+TEST(StudyReplicas, TwoValuesAreTestedAgainstEachOther)
+{
+  TempDir dir("study-tests");
+  std::vector<std::string> args = {"study", cone_case, "--seeds", "1,2", "--vary",
+                                   "Loading/Pusher velocity=1, 0, 0; 1.5, 0, 0", "--out",
+                                   (dir.path / "study").string()};
+  for (const auto &a : small_sheet("random"))
+    args.push_back(a);
+  ASSERT_EQ(run_floe(args, dir.path / "study.log", dir.path), 0)
+    << read_text(dir.path / "study.log");
+  const auto runs = read_csv(dir.path / "study" / "study.csv");
+  ASSERT_EQ(runs.size(), 4u);
+  std::map<std::string, std::vector<double>> maxima;
+  for (const auto &r : runs)
+    maxima[r.at("value")].push_back(std::stod(r.at("max_load_N")));
+  ASSERT_EQ(maxima.size(), 2u);
+  auto mean_var = [](const std::vector<double> &x) {
+    const double m = (x[0] + x[1]) / 2;
+    return std::make_pair(m, (x[0] - m) * (x[0] - m) + (x[1] - m) * (x[1] - m));
+  };
+  const auto [ma, va] = mean_var(maxima.at("1, 0, 0"));
+  const auto [mb, vb] = mean_var(maxima.at("1.5, 0, 0"));
+  const double t = (mb - ma) / std::sqrt(va / 2 + vb / 2);
+  const std::string md = read_text(dir.path / "study" / "study.md");
+  const auto welch = md.find("Welch's t = ");
+  ASSERT_NE(welch, std::string::npos) << md;
+  EXPECT_NEAR(std::stod(md.substr(welch + 12)), t, 0.005 + 1e-9 * std::abs(t)) << md;
+  const auto f = md.find("F = ");
+  ASSERT_NE(f, std::string::npos) << md;
+  EXPECT_NEAR(std::stod(md.substr(f + 4)), t * t, 0.0005 + 1e-6 * t * t) << md;
+  EXPECT_NE(md.find("on (1, 2) degrees of freedom"), std::string::npos) << md;
+}

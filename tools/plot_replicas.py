@@ -70,6 +70,9 @@ def main():
                 a = json.load(fh)
             t, fx = load_history(d, a)[:2]
             name = os.path.basename(os.path.normpath(d))
+            # floe study names its replicas VALUE-seedN: the seed says which
+            if "-seed" in name:
+                name = "seed " + name.rsplit("-seed", 1)[1]
             line, = ax.plot(t, fx, lw=0.6, label=f"{name}: {a['max_load_N'] / 1e3:.1f} kN")
             ax.plot([a["time_of_max_s"]], [a["max_load_N"] / 1e3], "o", color=line.get_color())
             maxima.append(a["max_load_N"] / 1e3)

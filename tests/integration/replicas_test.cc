@@ -23,6 +23,7 @@ namespace
 {
   namespace fs = std::filesystem;
   using floe::test::read_text;
+  using floe::test::run_floe;
   using floe::test::spawn_floe;
 
   struct TempDir
@@ -41,13 +42,6 @@ namespace
     }
   };
 
-  int run_floe(const std::vector<std::string> &args, const fs::path &log, const fs::path &cwd)
-  {
-    const pid_t pid    = spawn_floe(args, log, cwd);
-    int         status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
 
   /// A run directory as floe analyse leaves it, as far as floe replicas reads it.
   fs::path fake_run(const fs::path &root, const std::string &name, double max_N, double held_N)

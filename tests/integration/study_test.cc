@@ -26,6 +26,7 @@ namespace
 {
   namespace fs = std::filesystem;
   using floe::test::read_text;
+  using floe::test::run_floe;
   using floe::test::spawn_floe;
 
   const std::string source_dir = FLOE_SOURCE_DIR;
@@ -47,13 +48,6 @@ namespace
     }
   };
 
-  int run_floe(const std::vector<std::string> &args, const fs::path &log, const fs::path &cwd)
-  {
-    const pid_t pid    = spawn_floe(args, log, cwd);
-    int         status = 0;
-    ::waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
 
   /// A CSV file as rows of named fields (no quoted commas in these files'
   /// numbers; the quoted value column is kept with its quotes stripped).

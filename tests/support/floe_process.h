@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <sys/wait.h>
 #include <sys/types.h>
 #include <unistd.h>
 
@@ -36,6 +37,17 @@ namespace floe::test
         ::_exit(127);
       }
     return pid;
+  }
+
+  /// Run `floe args...` in `cwd` (output into `log`) and wait: its exit
+  /// status, or 128 + the signal that ended it.
+  inline int run_floe(const std::vector<std::string> &args, const std::filesystem::path &log,
+                      const std::filesystem::path &cwd)
+  {
+    const pid_t pid    = spawn_floe(args, log, cwd);
+    int         status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 
   /// A whole text file ("" if it cannot be read).

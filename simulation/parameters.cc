@@ -226,6 +226,15 @@ namespace floe::simulation
                       "the structure first meets at one point (docs/validation.md, 'A front "
                       "that follows the cone'). Extend Size and Position so that the sheet "
                       "reaches around the structure as far as it should. R = 0: no cut-out.");
+    prm.declare_entry("Cusp", "0, 0, 0", List(Double(), 3, 3),
+                      "Test = none: x, y, angle (m, m, degrees). The ice block's front is cut "
+                      "to a cusp: it keeps only the spheres that lie wholly behind two vertical "
+                      "planes through the apex (x, y), which open backwards from +x, the drift, "
+                      "at the interior angle. That is the front a sheet is left with where two "
+                      "earlier failures' arcs meet, and the wedge of Nevel's breaking-length "
+                      "analysis (tools/wedge_breaking_length.py; docs/validation.md, 'A front "
+                      "cut to a cusp'). Angle 0: no cusp; otherwise between 0 and 180 degrees "
+                      "(180: a straight front at x). Not together with Cut-out.");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -726,6 +735,7 @@ namespace floe::simulation
     c.ice      = prm.get_bool("Ice");
     c.position = read_vector(prm, "Position");
     c.cut_out  = read_vector(prm, "Cut-out");
+    c.cusp     = read_vector(prm, "Cusp");
     c.float_ice = prm.get_bool("Float");
     c.row_direction = prm.get("Row direction");
     c.lattice       = prm.get("Lattice");
@@ -935,6 +945,16 @@ namespace floe::simulation
     if (c.cut_out[2] > 0.0)
       require(!c.is_lab(), c, "Specimen/Cut-out",
               "a cut-out is for a free scene's ice block (Scene/Test = none)");
+    if (c.cusp[2] != 0.0)
+      {
+        require(c.cusp[2] > 0.0 && c.cusp[2] <= 180.0, c, "Specimen/Cusp",
+                "the cusp's interior angle must lie in (0, 180] degrees (0: no cusp)");
+        require(!c.is_lab(), c, "Specimen/Cusp",
+                "a cusp is for a free scene's ice block (Scene/Test = none)");
+        require(c.cut_out[2] == 0.0, c, "Specimen/Cusp",
+                "a front is either cut out (Specimen/Cut-out) or cut to a cusp, not both: "
+                "set one of them to 0");
+      }
     if (c.ice_thickness > 0)
       {
         require(!c.is_lab(), c, "Ice/Thickness",

@@ -46,6 +46,10 @@ namespace floe::simulation
     /// Test = none: the block leaves out the spheres reaching into the
     /// vertical cylinder of radius [2] about (x, y) = ([0], [1]); radius 0: none.
     std::array<double, 3> cut_out{{0, 0, 0}};
+    /// Test = none: the block's front is cut to a cusp whose apex lies at
+    /// (x, y) = ([0], [1]), pointing along +x, with the interior angle [2]
+    /// (degrees); angle 0: none.
+    std::array<double, 3> cusp{{0, 0, 0}};
 
     // Particles
     double dem_density = 900.0;

@@ -89,16 +89,29 @@ namespace floe::simulation
     box.stacking_axis = 2;
     box.row_axis      = par_.row_direction == "y" ? 1 : 0;
     std::vector<Vec3> centres = ice_centres(par_, box);
+    const auto leave_out = [&centres](const auto &outside) {
+      centres.erase(std::remove_if(centres.begin(), centres.end(), outside), centres.end());
+    };
     if (par_.cut_out[2] > 0.0)
       {
         // Specimen/Cut-out: no sphere reaches into the cylinder.
         const double reach = par_.cut_out[2] + 0.5 * par_.diameter;
-        centres.erase(std::remove_if(centres.begin(), centres.end(),
-                                     [&](const Vec3 &x) {
-                                       return std::hypot(x.x() - par_.cut_out[0],
-                                                         x.y() - par_.cut_out[1]) < reach;
-                                     }),
-                      centres.end());
+        leave_out([&](const Vec3 &x) {
+          return std::hypot(x.x() - par_.cut_out[0], x.y() - par_.cut_out[1]) < reach;
+        });
+      }
+    if (par_.cusp[2] > 0.0)
+      {
+        // Specimen/Cusp: every sphere lies wholly behind both faces of the
+        // cusp. A face's outward normal is (sin(a/2), +-cos(a/2)) for the
+        // interior angle a, so a sphere is kept when its centre lies at
+        // least D/2 behind each face.
+        const double half = 0.5 * par_.cusp[2] * M_PI / 180.0;
+        const double s = std::sin(half), c = std::cos(half), r = 0.5 * par_.diameter;
+        leave_out([&](const Vec3 &x) {
+          const double dx = x.x() - par_.cusp[0], dy = x.y() - par_.cusp[1];
+          return std::max(s * dx + c * dy, s * dx - c * dy) > -r;
+        });
       }
     const std::size_t first = particles::add_spheres(particles_, centres, par_.diameter,
                                                      par_.dem_density, par_.sph_mass());

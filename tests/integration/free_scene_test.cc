@@ -310,6 +310,66 @@ TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
     }
 }
 
+TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
+{
+  // Specimen/Cusp x, y, angle: the block is the lattice less every sphere
+  // that reaches ahead of either face of a wedge with its apex at (x, y),
+  // pointing along +x, opening backwards at the interior angle. Counted here
+  // from the lattice itself by plane geometry written out independently of
+  // the code: a sphere is kept when its centre lies at least D/2 behind
+  // both faces, i.e. when the apex-to-centre vector, turned into the frame
+  // of each face, is D/2 deep behind it. For 90 degrees the faces are the
+  // lines x - x0 = -|y - y0|, so the test is x0 - x - |y - y0| >= D/sqrt(2).
+  const double D = 0.05, x0 = 0.5, y0 = 0.2;
+  TempDir dir("cusp");
+  const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
+                                      {{"Specimen/Cusp", "0.5, 0.2, 90"},
+                                       {"Time/End time", "0.001"}},
+                                      dir);
+  std::ostringstream info;
+  Simulation sim(c, info);
+  sim.setup();
+  const auto &p = sim.particles();
+  floe::particles::HcpBox box;
+  box.lower    = floe::particles::Vec3(c.position[0], c.position[1], c.position[2]);
+  box.upper    = box.lower + floe::particles::Vec3(c.size[0], c.size[1], c.size[2]);
+  box.diameter = D;
+  const auto lattice = floe::particles::hcp_positions(box);
+  std::size_t behind = 0;
+  for (const auto &x : lattice)
+    behind += x0 - x.x() - std::abs(x.y() - y0) >= std::sqrt(2.0) * 0.5 * D;
+  ASSERT_GT(behind, 0u);
+  ASSERT_LT(behind, lattice.size());
+  EXPECT_EQ(p.n_particles(), behind);
+  for (std::size_t i = 0; i < p.n_particles(); ++i)
+    EXPECT_GE((x0 - p.position[i].x() - std::abs(p.position[i].y() - y0)) / std::sqrt(2.0),
+              p.radius[i] - 1e-12)
+      << "particle " << i;
+  // An angle outside (0, 180], a cusp in a lab test and a cusp with a
+  // cut-out are refused by name.
+  for (const Overrides &o :
+       {Overrides{{"Specimen/Cusp", "0, 0, -30"}}, Overrides{{"Specimen/Cusp", "0, 0, 200"}},
+        Overrides{{"Specimen/Cusp", "0, 0, 90"}, {"Specimen/Cut-out", "0, 0, 0.1"}}})
+    try
+      {
+        read_case(source_dir + "/cases/floating-block/case.prm", o);
+        ADD_FAILURE() << "a bad cusp was accepted";
+      }
+    catch (const floe::simulation::InputError &e)
+      {
+        EXPECT_EQ(e.entry(), "Specimen/Cusp");
+      }
+  try
+    {
+      read_case(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cusp", "0, 0, 90"}});
+      ADD_FAILURE() << "a cusp in a lab test was accepted";
+    }
+  catch (const floe::simulation::InputError &e)
+    {
+      EXPECT_EQ(e.entry(), "Specimen/Cusp");
+    }
+}
+
 // Water/Added mass margin: a floated block carried sideways by a current
 // leaves a plate added mass's grid that has no margin, and the run warns
 // once; with a margin wider than the drift it stays in the grid. The drift

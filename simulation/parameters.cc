@@ -586,6 +586,7 @@ namespace floe::simulation
     constexpr EntryAddedSince entries_added_since_the_fingerprint[] = {
       {"Water", "Added mass margin", "1"},
       {"Water", "Added mass solver", "dense"},
+      {"Specimen", "Cusp", "0, 0, 0"},
     };
 
     /// ShortPRM text of a section's lines "set <name> = <value>": deal.II

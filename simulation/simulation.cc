@@ -113,6 +113,10 @@ namespace floe::simulation
           return std::max(s * dx + c * dy, s * dx - c * dy) > -r;
         });
       }
+    if (centres.empty() && (par_.cut_out[2] > 0.0 || par_.cusp[2] > 0.0))
+      throw InputError(par_.file, par_.cusp[2] > 0.0 ? "Specimen/Cusp" : "Specimen/Cut-out",
+                       "it leaves no sphere of the ice block (Specimen/Size and Position): "
+                       "put the apex or the axis at the block's front");
     const std::size_t first = particles::add_spheres(particles_, centres, par_.diameter,
                                                      par_.dem_density, par_.sph_mass());
     if (par_.has("bonds"))

@@ -359,6 +359,24 @@ TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
       {
         EXPECT_EQ(e.entry(), "Specimen/Cusp");
       }
+  // A cusp whose apex lies behind the whole block leaves nothing: refused
+  // when the scene is set up, by name.
+  try
+    {
+      TempDir          empty("cusp-empty");
+      const CaseParameters e = quiet_case(source_dir + "/cases/floating-block/case.prm",
+                                          {{"Specimen/Cusp", "-1, 0.2, 90"},
+                                           {"Time/End time", "0.001"}},
+                                          empty);
+      std::ostringstream out;
+      Simulation         s(e, out);
+      s.setup();
+      ADD_FAILURE() << "a cusp that leaves no sphere was accepted";
+    }
+  catch (const floe::simulation::InputError &e)
+    {
+      EXPECT_EQ(e.entry(), "Specimen/Cusp");
+    }
   try
     {
       read_case(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cusp", "0, 0, 90"}});

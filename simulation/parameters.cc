@@ -235,6 +235,12 @@ namespace floe::simulation
                       "analysis (tools/wedge_breaking_length.py; docs/validation.md, 'A front "
                       "cut to a cusp'). Angle 0: no cusp; otherwise between 0 and 180 degrees "
                       "(180: a straight front at x). Not together with Cut-out.");
+    prm.declare_entry("Cusp spacing", "0", Double(0),
+                      "Test = none, with a Cusp: the front is a row of equal cusps, their "
+                      "apexes this far apart across the drift (m) at y + k * spacing, every "
+                      "sphere cut by the faces of the cusp whose apex is nearest to it across "
+                      "the drift: a zigzag front whose valleys lie (spacing/2)/tan(angle/2) "
+                      "behind the apexes. 0: one cusp, its faces running through the block.");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -587,6 +593,7 @@ namespace floe::simulation
       {"Water", "Added mass margin", "1"},
       {"Water", "Added mass solver", "dense"},
       {"Specimen", "Cusp", "0, 0, 0"},
+      {"Specimen", "Cusp spacing", "0"},
     };
 
     /// ShortPRM text of a section's lines "set <name> = <value>": deal.II
@@ -737,6 +744,7 @@ namespace floe::simulation
     c.position = read_vector(prm, "Position");
     c.cut_out  = read_vector(prm, "Cut-out");
     c.cusp     = read_vector(prm, "Cusp");
+    c.cusp_spacing = prm.get_double("Cusp spacing");
     c.float_ice = prm.get_bool("Float");
     c.row_direction = prm.get("Row direction");
     c.lattice       = prm.get("Lattice");
@@ -956,6 +964,10 @@ namespace floe::simulation
                 "a front is either cut out (Specimen/Cut-out) or cut to a cusp, not both: "
                 "set one of them to 0");
       }
+    else
+      require(c.cusp_spacing == 0.0, c, "Specimen/Cusp spacing",
+              "a row of cusps needs Specimen/Cusp (its first apex and angle); set it, or "
+              "leave the spacing at 0");
     if (c.ice_thickness > 0)
       {
         require(!c.is_lab(), c, "Ice/Thickness",

@@ -50,6 +50,9 @@ namespace floe::simulation
     /// (x, y) = ([0], [1]), pointing along +x, with the interior angle [2]
     /// (degrees); angle 0: none.
     std::array<double, 3> cusp{{0, 0, 0}};
+    /// Test = none: with a cusp, the distance across the drift between the
+    /// apexes of a row of equal cusps (a zigzag front); 0: one cusp.
+    double cusp_spacing = 0.0;
 
     // Particles
     double dem_density = 900.0;

@@ -103,13 +103,18 @@ namespace floe::simulation
     if (par_.cusp[2] > 0.0)
       {
         // Specimen/Cusp: every sphere lies wholly behind both faces of the
-        // cusp. A face's outward normal is (sin(a/2), +-cos(a/2)) for the
-        // interior angle a, so a sphere is kept when its centre lies at
+        // cusp (with Cusp spacing, of the cusp whose apex is nearest across
+        // the drift). A face's outward normal is (sin(a/2), +-cos(a/2)) for
+        // the interior angle a, so a sphere is kept when its centre lies at
         // least D/2 behind each face.
         const double half = 0.5 * par_.cusp[2] * M_PI / 180.0;
         const double s = std::sin(half), c = std::cos(half), r = 0.5 * par_.diameter;
+        const double spacing = par_.cusp_spacing;
         leave_out([&](const Vec3 &x) {
-          const double dx = x.x() - par_.cusp[0], dy = x.y() - par_.cusp[1];
+          double dy = x.y() - par_.cusp[1];
+          if (spacing > 0.0)
+            dy -= spacing * std::round(dy / spacing);
+          const double dx = x.x() - par_.cusp[0];
           return std::max(s * dx + c * dy, s * dx - c * dy) > -r;
         });
       }

@@ -359,6 +359,38 @@ TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
       {
         EXPECT_EQ(e.entry(), "Specimen/Cusp");
       }
+  // Cusp spacing: a row of 90-degree cusps 0.2 m apart, each sphere cut by
+  // its nearest apex's faces, |y - y0| folded into [0, s/2]; the zigzag
+  // keeps spheres that the single cusp cuts away.
+  {
+    const double s = 0.2;
+    TempDir row("cusp-row");
+    const CaseParameters cr = quiet_case(source_dir + "/cases/floating-block/case.prm",
+                                         {{"Specimen/Cusp", "0.5, 0.2, 90"},
+                                          {"Specimen/Cusp spacing", "0.2"},
+                                          {"Time/End time", "0.001"}},
+                                         row);
+    std::ostringstream out;
+    Simulation         zig(cr, out);
+    zig.setup();
+    std::size_t kept = 0;
+    for (const auto &x : lattice)
+      {
+        const double dy = std::abs(std::remainder(x.y() - y0, s));
+        kept += x0 - x.x() - dy >= std::sqrt(2.0) * 0.5 * D;
+      }
+    EXPECT_EQ(zig.particles().n_particles(), kept);
+    EXPECT_GT(kept, behind);
+  }
+  try
+    {
+      read_case(source_dir + "/cases/floating-block/case.prm", {{"Specimen/Cusp spacing", "1"}});
+      ADD_FAILURE() << "a cusp spacing without a cusp was accepted";
+    }
+  catch (const floe::simulation::InputError &e)
+    {
+      EXPECT_EQ(e.entry(), "Specimen/Cusp spacing");
+    }
   // A cusp whose apex lies behind the whole block leaves nothing: refused
   // when the scene is set up, by name.
   try

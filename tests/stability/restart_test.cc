@@ -562,7 +562,8 @@ TEST(Restart, AnOlderFloesFingerprintHoldsWhileEntriesAddedSinceRepeatItsMotion)
     << "the fft solver's motion differs from the dense one's in the round-off";
   EXPECT_EQ(hash({{"Water/Added mass margin", "1"}, {"Water/Added mass solver", "dense"}}),
             "1c366687a163e1e8");
-  EXPECT_EQ(hash({{"Specimen/Cusp", "0, 0, 0"}}), "1c366687a163e1e8");
+  EXPECT_EQ(hash({{"Specimen/Cusp", "0, 0, 0"}, {"Specimen/Cusp spacing", "0"}}),
+            "1c366687a163e1e8");
   EXPECT_NE(hash({{"Specimen/Cusp", "0.5, 0.2, 90"}}), "1c366687a163e1e8")
     << "a cusp cuts the block, so it is in the fingerprint";
 }

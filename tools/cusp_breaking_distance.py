@@ -1,7 +1,7 @@
 """Where a sheet whose front is cut to a cusp (Specimen/Cusp) breaks across it.
 
-usage: cusp_breaking_distance.py OUTPUT_DIR --cusp X,Y,ANGLE [--band 0.25] [--cover 0.8]
-                                 [--skip 0.3] [--until T]
+usage: cusp_breaking_distance.py OUTPUT_DIR --cusp X,Y,ANGLE [--spacing S] [--band 0.25]
+                                 [--cover 0.8] [--skip 0.3] [--until T]
 
 Each broken bond of series.h5's break table is placed at the midpoint of its
 two spheres as built (particles_00000.vtu, the sheet before it moved), so
@@ -9,7 +9,8 @@ distances are in the sheet's own frame. The distance behind the apex,
 d = (x_apex - x) along the drift, is cut into bands BAND m deep; across each
 band the cusp's width, 2 d tan(ANGLE/2), is cut into cells BAND m wide. A
 band is crossed, face to face, once breaks lie in at least COVER of its
-cells. The script prints, in time order, the first band crossed beyond SKIP
+cells. With --spacing (Specimen/Cusp spacing, a zigzag front) the width is
+at most S, the cusp's own base, centred on its apex. The script prints, in time order, the first band crossed beyond SKIP
 m of the apex (the tip's own crushing at the contact), and at the end of the
 record (or at T) every crossed band and the depth that holds 95% of the
 breaks (docs/validation.md, "A front cut to a cusp")."""
@@ -36,6 +37,7 @@ def main():
     x0, y0, angle = (float(v) for v in sys.argv[sys.argv.index("--cusp") + 1].split(","))
     band, cover, skip = option("--band", 0.25), option("--cover", 0.8), option("--skip", 0.3)
     until = option("--until", math.inf)
+    spacing = option("--spacing", 0.0)
     built = read_vtu(os.path.join(d, "particles_00000.vtu"))["points"]
     with h5py.File(os.path.join(d, "series.h5"), "r") as h:
         b = h["bond_breaks"]
@@ -60,6 +62,10 @@ def main():
             continue
         bk = int(depth[k] // band)
         width = 2.0 * (bk + 0.5) * band * half
+        if spacing > 0:
+            width = min(width, spacing)
+            if abs(across[k]) > 0.5 * width:
+                continue
         cells = max(1, int(round(width / band)))
         ck = min(cells - 1, max(0, int((across[k] + 0.5 * width) // band)))
         seen.setdefault(bk, set()).add(ck)
@@ -75,6 +81,8 @@ def main():
     crossed = []
     for bk in range(n_bands):
         width = 2.0 * (bk + 0.5) * band * half
+        if spacing > 0:
+            width = min(width, spacing)
         cells = max(1, int(round(width / band)))
         if len(seen.get(bk, ())) >= cover * cells:
             crossed.append(bk)

@@ -256,6 +256,49 @@ TEST(FreeScene, IceThicknessGivesWholeHcpLayers)
     }
 }
 
+namespace
+{
+  std::string floating_block() { return source_dir + "/cases/floating-block/case.prm"; }
+
+  /// The HCP lattice of a case's whole ice block (Specimen/Position, Size,
+  /// Particle diameter), before any cut: what a cut's count is taken from.
+  std::vector<floe::particles::Vec3> block_lattice(const CaseParameters &c)
+  {
+    floe::particles::HcpBox box;
+    box.lower    = floe::particles::Vec3(c.position[0], c.position[1], c.position[2]);
+    box.upper    = box.lower + floe::particles::Vec3(c.size[0], c.size[1], c.size[2]);
+    box.diameter = c.diameter;
+    return floe::particles::hcp_positions(box);
+  }
+
+  /// The case with these overrides is refused when read, naming the entry.
+  void expect_refused(const std::string &case_file, const Overrides &o, const std::string &entry)
+  {
+    try
+      {
+        read_case(case_file, o);
+        ADD_FAILURE() << "accepted, where " << entry << " should have been refused";
+      }
+    catch (const floe::simulation::InputError &e)
+      {
+        EXPECT_EQ(e.entry(), entry);
+      }
+  }
+
+  /// The number of spheres a case's free scene builds.
+  std::size_t spheres_built(const std::string &name, const Overrides &o)
+  {
+    TempDir dir(name);
+    Overrides with_end = o;
+    with_end.emplace_back("Time/End time", "0.001");
+    const CaseParameters c = quiet_case(floating_block(), with_end, dir);
+    std::ostringstream info;
+    Simulation sim(c, info);
+    sim.setup();
+    return sim.particles().n_particles();
+  }
+} // namespace
+
 TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
 {
   // Specimen/Cut-out x, y, R: the block is the lattice less every sphere
@@ -266,19 +309,16 @@ TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
   // but not all (a circle of R = 0.2 m about the block's front-edge centre).
   const double D = 0.05, R = 0.2, cx = 0.5, cy = 0.2;
   TempDir dir("cut-out");
-  const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
+  const CaseParameters c = quiet_case(floating_block(),
                                       {{"Specimen/Cut-out", "0.5, 0.2, 0.2"},
                                        {"Time/End time", "0.001"}},
                                       dir);
+  ASSERT_EQ(c.diameter, D);
   std::ostringstream info;
   Simulation sim(c, info);
   sim.setup();
   const auto &p = sim.particles();
-  floe::particles::HcpBox box;
-  box.lower    = floe::particles::Vec3(c.position[0], c.position[1], c.position[2]);
-  box.upper    = box.lower + floe::particles::Vec3(c.size[0], c.size[1], c.size[2]);
-  box.diameter = D;
-  const auto lattice = floe::particles::hcp_positions(box);
+  const auto lattice = block_lattice(c);
   std::size_t outside = 0;
   for (const auto &x : lattice)
     outside += std::hypot(x.x() - cx, x.y() - cy) >= R + 0.5 * D;
@@ -289,25 +329,9 @@ TEST(FreeScene, CutOutLeavesOutTheSpheresReachingIntoTheCylinder)
     EXPECT_GE(std::hypot(p.position[i].x() - cx, p.position[i].y() - cy) - p.radius[i], R - 1e-12)
       << "particle " << i;
   // A negative radius, or a cut-out in a lab test, is refused by name.
-  for (const Overrides &o : {Overrides{{"Specimen/Cut-out", "0, 0, -1"}}})
-    try
-      {
-        read_case(source_dir + "/cases/floating-block/case.prm", o);
-        ADD_FAILURE() << "a negative cut-out radius was accepted";
-      }
-    catch (const floe::simulation::InputError &e)
-      {
-        EXPECT_EQ(e.entry(), "Specimen/Cut-out");
-      }
-  try
-    {
-      read_case(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cut-out", "0, 0, 0.1"}});
-      ADD_FAILURE() << "a cut-out in a lab test was accepted";
-    }
-  catch (const floe::simulation::InputError &e)
-    {
-      EXPECT_EQ(e.entry(), "Specimen/Cut-out");
-    }
+  expect_refused(floating_block(), {{"Specimen/Cut-out", "0, 0, -1"}}, "Specimen/Cut-out");
+  expect_refused(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cut-out", "0, 0, 0.1"}},
+                 "Specimen/Cut-out");
 }
 
 TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
@@ -322,19 +346,16 @@ TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
   // lines x - x0 = -|y - y0|, so the test is x0 - x - |y - y0| >= D/sqrt(2).
   const double D = 0.05, x0 = 0.5, y0 = 0.2;
   TempDir dir("cusp");
-  const CaseParameters c = quiet_case(source_dir + "/cases/floating-block/case.prm",
+  const CaseParameters c = quiet_case(floating_block(),
                                       {{"Specimen/Cusp", "0.5, 0.2, 90"},
                                        {"Time/End time", "0.001"}},
                                       dir);
+  ASSERT_EQ(c.diameter, D);
   std::ostringstream info;
   Simulation sim(c, info);
   sim.setup();
   const auto &p = sim.particles();
-  floe::particles::HcpBox box;
-  box.lower    = floe::particles::Vec3(c.position[0], c.position[1], c.position[2]);
-  box.upper    = box.lower + floe::particles::Vec3(c.size[0], c.size[1], c.size[2]);
-  box.diameter = D;
-  const auto lattice = floe::particles::hcp_positions(box);
+  const auto lattice = block_lattice(c);
   std::size_t behind = 0;
   for (const auto &x : lattice)
     behind += x0 - x.x() - std::abs(x.y() - y0) >= std::sqrt(2.0) * 0.5 * D;
@@ -350,74 +371,35 @@ TEST(FreeScene, CuspKeepsTheSpheresWhollyBehindItsTwoFaces)
   for (const Overrides &o :
        {Overrides{{"Specimen/Cusp", "0, 0, -30"}}, Overrides{{"Specimen/Cusp", "0, 0, 200"}},
         Overrides{{"Specimen/Cusp", "0, 0, 90"}, {"Specimen/Cut-out", "0, 0, 0.1"}}})
-    try
-      {
-        read_case(source_dir + "/cases/floating-block/case.prm", o);
-        ADD_FAILURE() << "a bad cusp was accepted";
-      }
-    catch (const floe::simulation::InputError &e)
-      {
-        EXPECT_EQ(e.entry(), "Specimen/Cusp");
-      }
+    expect_refused(floating_block(), o, "Specimen/Cusp");
   // Cusp spacing: a row of 90-degree cusps 0.2 m apart, each sphere cut by
   // its nearest apex's faces, |y - y0| folded into [0, s/2]; the zigzag
   // keeps spheres that the single cusp cuts away.
-  {
-    const double s = 0.2;
-    TempDir row("cusp-row");
-    const CaseParameters cr = quiet_case(source_dir + "/cases/floating-block/case.prm",
-                                         {{"Specimen/Cusp", "0.5, 0.2, 90"},
-                                          {"Specimen/Cusp spacing", "0.2"},
-                                          {"Time/End time", "0.001"}},
-                                         row);
-    std::ostringstream out;
-    Simulation         zig(cr, out);
-    zig.setup();
-    std::size_t kept = 0;
-    for (const auto &x : lattice)
-      {
-        const double dy = std::abs(std::remainder(x.y() - y0, s));
-        kept += x0 - x.x() - dy >= std::sqrt(2.0) * 0.5 * D;
-      }
-    EXPECT_EQ(zig.particles().n_particles(), kept);
-    EXPECT_GT(kept, behind);
-  }
-  try
+  const double s = 0.2;
+  std::size_t kept = 0;
+  for (const auto &x : lattice)
     {
-      read_case(source_dir + "/cases/floating-block/case.prm", {{"Specimen/Cusp spacing", "1"}});
-      ADD_FAILURE() << "a cusp spacing without a cusp was accepted";
+      const double dy = std::abs(std::remainder(x.y() - y0, s));
+      kept += x0 - x.x() - dy >= std::sqrt(2.0) * 0.5 * D;
     }
-  catch (const floe::simulation::InputError &e)
-    {
-      EXPECT_EQ(e.entry(), "Specimen/Cusp spacing");
-    }
+  EXPECT_EQ(spheres_built("cusp-row", {{"Specimen/Cusp", "0.5, 0.2, 90"},
+                                       {"Specimen/Cusp spacing", "0.2"}}),
+            kept);
+  EXPECT_GT(kept, behind);
+  expect_refused(floating_block(), {{"Specimen/Cusp spacing", "1"}}, "Specimen/Cusp spacing");
   // A cusp whose apex lies behind the whole block leaves nothing: refused
   // when the scene is set up, by name.
   try
     {
-      TempDir          empty("cusp-empty");
-      const CaseParameters e = quiet_case(source_dir + "/cases/floating-block/case.prm",
-                                          {{"Specimen/Cusp", "-1, 0.2, 90"},
-                                           {"Time/End time", "0.001"}},
-                                          empty);
-      std::ostringstream out;
-      Simulation         s(e, out);
-      s.setup();
+      spheres_built("cusp-empty", {{"Specimen/Cusp", "-1, 0.2, 90"}});
       ADD_FAILURE() << "a cusp that leaves no sphere was accepted";
     }
   catch (const floe::simulation::InputError &e)
     {
       EXPECT_EQ(e.entry(), "Specimen/Cusp");
     }
-  try
-    {
-      read_case(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cusp", "0, 0, 90"}});
-      ADD_FAILURE() << "a cusp in a lab test was accepted";
-    }
-  catch (const floe::simulation::InputError &e)
-    {
-      EXPECT_EQ(e.entry(), "Specimen/Cusp");
-    }
+  expect_refused(source_dir + "/cases/lab-tension/case.prm", {{"Specimen/Cusp", "0, 0, 90"}},
+                 "Specimen/Cusp");
 }
 
 // Water/Added mass margin: a floated block carried sideways by a current

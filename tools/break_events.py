@@ -1,12 +1,21 @@
 """A run's bond failures grouped into events, from its series.h5.
 
 usage: break_events.py OUTPUT_DIR [--gap 0.1]
+       break_events.py OUTPUT_DIR --bin 0.1 --burst 300
 
 Failures less than GAP seconds apart belong to one event. Each event is
 printed with its time span, its number of broken bonds and the median and
 range of x (the bonds' positions at failure, along the drift). This is how
 docs/validation.md ("A ramp") tells a bending failure near the structure
-from a far break."""
+from a far break.
+
+With --bin, a sheet that never stops breaking (so that GAP joins everything
+into a few long events) is read as bursts instead: the bonds lost per BIN
+seconds are printed, neighbouring bins with at least BURST bonds each make
+one burst, and each burst is printed with its span, its bonds and its
+busiest bin, followed by the intervals between the busiest bins of
+successive bursts (docs/validation.md, "A front cut to a cusp", the zigzag
+carried on to 12 s)."""
 import os
 import sys
 
@@ -14,6 +23,33 @@ import debian_python  # noqa: F401  (re-executes under Debian's python3 if neede
 
 import h5py
 import numpy as np
+
+
+def bursts(t, width, threshold):
+    """Print bonds per bin, then the runs of bins holding >= threshold bonds."""
+    edges = np.arange(0.0, t.max() + width, width)
+    counts, _ = np.histogram(t, bins=edges)
+    for k in range(0, len(counts), 10):
+        print(f"{edges[k]:6.2f} s: " + " ".join(f"{c:4d}" for c in counts[k:k + 10]))
+    peaks = []
+    k = 0
+    while k < len(counts):
+        if counts[k] < threshold:
+            k += 1
+            continue
+        end = k
+        while end + 1 < len(counts) and counts[end + 1] >= threshold:
+            end += 1
+        busiest = k + int(np.argmax(counts[k:end + 1]))
+        peaks.append(edges[busiest] + 0.5 * width)
+        print(f"burst {edges[k]:.2f}-{edges[end + 1]:.2f} s: {counts[k:end + 1].sum()} bonds, "
+              f"busiest bin at {peaks[-1]:.2f} s ({counts[busiest]} bonds)")
+        k = end + 1
+    if not peaks:
+        print(f"no bin of {width} s holds {threshold} bonds or more")
+    elif len(peaks) > 1:
+        print("intervals between the bursts' busiest bins: "
+              + ", ".join(f"{b - a:.2f}" for a, b in zip(peaks, peaks[1:])) + " s")
 
 
 def main():
@@ -25,6 +61,14 @@ def main():
         t, x = b["time"][()], b["x"][()]
     order = np.argsort(t, kind="stable")
     t, x = t[order], x[order]
+    if "--bin" in sys.argv:
+        width = float(sys.argv[sys.argv.index("--bin") + 1])
+        threshold = int(sys.argv[sys.argv.index("--burst") + 1]) if "--burst" in sys.argv else 300
+        if width <= 0 or threshold < 1:
+            sys.exit("break_events: --bin must be > 0 s and --burst at least 1 bond")
+        if len(t):
+            bursts(t, width, threshold)
+        return
     start = 0
     for i in range(1, len(t) + 1):
         if i == len(t) or t[i] - t[i - 1] > gap:

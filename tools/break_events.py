@@ -1,7 +1,7 @@
 """A run's bond failures grouped into events, from its series.h5.
 
 usage: break_events.py OUTPUT_DIR [--gap 0.1]
-       break_events.py OUTPUT_DIR --bin 0.1 --burst 300
+       break_events.py OUTPUT_DIR --bin 0.1 --burst 300 [--large 700]
 
 Failures less than GAP seconds apart belong to one event. Each event is
 printed with its time span, its number of broken bonds and the median and
@@ -15,7 +15,9 @@ seconds are printed, neighbouring bins with at least BURST bonds each make
 one burst, and each burst is printed with its span, its bonds and its
 busiest bin, followed by the intervals between the busiest bins of
 successive bursts (docs/validation.md, "A front cut to a cusp", the zigzag
-carried on to 12 s)."""
+carried on to 12 s). With --large, the same intervals between the bursts
+that hold at least LARGE bonds, and their median: the burst period that
+the zigzag's further packings are judged on."""
 import os
 import sys
 
@@ -25,13 +27,17 @@ import h5py
 import numpy as np
 
 
-def bursts(t, width, threshold):
+def intervals(times):
+    return [b - a for a, b in zip(times, times[1:])]
+
+
+def bursts(t, width, threshold, large):
     """Print bonds per bin, then the runs of bins holding >= threshold bonds."""
     edges = np.arange(0.0, t.max() + width, width)
     counts, _ = np.histogram(t, bins=edges)
     for k in range(0, len(counts), 10):
         print(f"{edges[k]:6.2f} s: " + " ".join(f"{c:4d}" for c in counts[k:k + 10]))
-    peaks = []
+    peaks, sizes = [], []
     k = 0
     while k < len(counts):
         if counts[k] < threshold:
@@ -42,6 +48,7 @@ def bursts(t, width, threshold):
             end += 1
         busiest = k + int(np.argmax(counts[k:end + 1]))
         peaks.append(edges[busiest] + 0.5 * width)
+        sizes.append(int(counts[k:end + 1].sum()))
         print(f"burst {edges[k]:.2f}-{edges[end + 1]:.2f} s: {counts[k:end + 1].sum()} bonds, "
               f"busiest bin at {peaks[-1]:.2f} s ({counts[busiest]} bonds)")
         k = end + 1
@@ -49,7 +56,17 @@ def bursts(t, width, threshold):
         print(f"no bin of {width} s holds {threshold} bonds or more")
     elif len(peaks) > 1:
         print("intervals between the bursts' busiest bins: "
-              + ", ".join(f"{b - a:.2f}" for a, b in zip(peaks, peaks[1:])) + " s")
+              + ", ".join(f"{d:.2f}" for d in intervals(peaks)) + " s")
+    if large is not None:
+        big = [p for p, n in zip(peaks, sizes) if n >= large]
+        print(f"{len(big)} bursts of {large} bonds or more, busiest bins at "
+              + (", ".join(f"{p:.2f}" for p in big) or "-") + " s")
+        if len(big) >= 3:
+            d = intervals(big)
+            print("their intervals " + ", ".join(f"{x:.2f}" for x in d)
+                  + f" s; burst period (median) {np.median(d):.2f} s")
+        else:
+            print("burst period: fewer than three such bursts")
 
 
 def main():
@@ -64,10 +81,11 @@ def main():
     if "--bin" in sys.argv:
         width = float(sys.argv[sys.argv.index("--bin") + 1])
         threshold = int(sys.argv[sys.argv.index("--burst") + 1]) if "--burst" in sys.argv else 300
-        if width <= 0 or threshold < 1:
-            sys.exit("break_events: --bin must be > 0 s and --burst at least 1 bond")
+        large = int(sys.argv[sys.argv.index("--large") + 1]) if "--large" in sys.argv else None
+        if width <= 0 or threshold < 1 or (large is not None and large < 1):
+            sys.exit("break_events: --bin must be > 0 s, --burst and --large at least 1 bond")
         if len(t):
-            bursts(t, width, threshold)
+            bursts(t, width, threshold, large)
         return
     start = 0
     for i in range(1, len(t) + 1):

@@ -33,7 +33,7 @@ def intervals(times):
 
 def bursts(t, width, threshold, large):
     """Print bonds per bin, then the runs of bins holding >= threshold bonds."""
-    edges = np.arange(0.0, t.max() + width, width)
+    edges = width * np.arange(int(t.max() // width) + 2)  # the last edge lies past t.max()
     counts, _ = np.histogram(t, bins=edges)
     for k in range(0, len(counts), 10):
         print(f"{edges[k]:6.2f} s: " + " ".join(f"{c:4d}" for c in counts[k:k + 10]))

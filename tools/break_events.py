@@ -26,6 +26,8 @@ import debian_python  # noqa: F401  (re-executes under Debian's python3 if neede
 import h5py
 import numpy as np
 
+from command_line import option
+
 
 def intervals(times):
     return [b - a for a, b in zip(times, times[1:])]
@@ -72,16 +74,16 @@ def bursts(t, width, threshold, large):
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    gap = float(sys.argv[sys.argv.index("--gap") + 1]) if "--gap" in sys.argv else 0.1
+    gap = option("--gap", 0.1)
     with h5py.File(os.path.join(sys.argv[1], "series.h5"), "r") as h:
         b = h["bond_breaks"]
         t, x = b["time"][()], b["x"][()]
     order = np.argsort(t, kind="stable")
     t, x = t[order], x[order]
     if "--bin" in sys.argv:
-        width = float(sys.argv[sys.argv.index("--bin") + 1])
-        threshold = int(sys.argv[sys.argv.index("--burst") + 1]) if "--burst" in sys.argv else 300
-        large = int(sys.argv[sys.argv.index("--large") + 1]) if "--large" in sys.argv else None
+        width = option("--bin", 0.0)
+        threshold = option("--burst", 300, int)
+        large = option("--large", None, int)
         if width <= 0 or threshold < 1 or (large is not None and large < 1):
             sys.exit("break_events: --bin must be > 0 s, --burst and --large at least 1 bond")
         if len(t):

@@ -23,11 +23,8 @@ import debian_python  # noqa: F401  (re-executes under Debian's python3 if neede
 import h5py
 import numpy as np
 
+from command_line import option
 from plot_snapshot_breaks import read_vtu
-
-
-def option(name, default):
-    return float(sys.argv[sys.argv.index(name) + 1]) if name in sys.argv else default
 
 
 def main():

@@ -4,6 +4,7 @@ and snapshots.
 
 usage: break_locations.py OUTPUT_DIR [--after T] [--frame K]
                           [--cone R_BOTTOM,Z_BOTTOM,ANGLE,R_LEG] [--level Z]
+                          [--side K1,K2,... [--out FILE.png]]
 
 Each failure in checkpoint.h5's bonds/events is taken at its bond's
 midpoint when it failed, and its normal distance to the structure is the
@@ -16,7 +17,10 @@ waterline, --level 15.5 m. Printed: the share of the failures (those after
 and in metres, and the share more than 0.2 m above the level. With
 --frame K, the spheres of particles_0000K.vtu within 4 m of the cone's
 axis, and how many of them lie more than 0.3 m above the level and more
-than 0.5 m below it. docs/validation.md ("What stops the JZ20-2 period")
+than 0.5 m below it. With --side, a side view of the spheres within 0.4 m
+of the drift's centre line (|y| < 0.4 m) in each of those snapshots, coloured
+by the bonds each has lost, with the cone and the level drawn (FILE.png,
+default OUTPUT_DIR/side_view.png). docs/validation.md ("What stops the JZ20-2 period")
 reads the cusped sheets' crushed core with it."""
 import os
 import sys
@@ -28,6 +32,8 @@ import numpy as np
 
 from command_line import option
 from plot_snapshot_breaks import read_vtu
+
+SIDE_HALF_WIDTH_M = 0.4  # the side view's slice either side of y = 0
 
 
 def distance_to_structure(p, r_bottom, z_bottom, angle_deg, r_leg):
@@ -70,6 +76,9 @@ def main():
     for name, c in zip(names, counts):
         print(f"  {name:>10}: {100.0 * c / len(d):5.1f}%")
     print(f"  more than 0.2 m above the level: {100.0 * np.mean(position[:, 2] > level + 0.2):.1f}%")
+    side = option("--side", None, lambda v: [int(k) for k in v.split(",")])
+    if side is not None:
+        draw_side_view(run, side, cone, level, option("--out", os.path.join(run, "side_view.png"), str))
     if frame is not None:
         p = read_vtu(os.path.join(run, f"particles_{frame:05d}.vtu"))["points"].astype(float)
         near = np.hypot(p[:, 0], p[:, 1]) < 4.0
@@ -77,6 +86,31 @@ def main():
         print(f"  frame {frame}: {near.sum()} spheres within 4 m of the axis, "
               f"{(z > level + 0.3).sum()} more than 0.3 m above the level, "
               f"{(z < level - 0.5).sum()} more than 0.5 m below it")
+
+
+def draw_side_view(run, frames, cone, level, out):
+    """Side views (x, z) of the centre slice of the given snapshots."""
+    from plot_common import plt
+    r_bottom, z_bottom, angle_deg, r_leg = cone
+    z_top = z_bottom + (r_bottom - r_leg) * np.tan(np.radians(angle_deg))
+    first = read_vtu(os.path.join(run, "particles_00000.vtu"))["intact_bonds"]
+    fig, axes = plt.subplots(len(frames), 1, figsize=(9.0, 2.6 * len(frames)), dpi=80, squeeze=False)
+    for ax, k in zip(axes[:, 0], frames):
+        snapshot = read_vtu(os.path.join(run, f"particles_{k:05d}.vtu"))
+        p, lost = snapshot["points"], first - snapshot["intact_bonds"]
+        m = np.abs(p[:, 1]) < SIDE_HALF_WIDTH_M
+        sc = ax.scatter(p[m, 0], p[m, 2], s=4, c=lost[m], cmap="inferno_r", vmin=0, vmax=6)
+        ax.plot([-r_bottom, -r_leg, -r_leg], [z_bottom, z_top, z_top + 1.0], color="tab:blue")
+        ax.axhline(level, color="tab:cyan", lw=0.6)
+        ax.set_xlim(-8.0, 0.0)
+        ax.set_ylim(z_bottom - 0.5, z_top + 0.7)
+        ax.set_aspect("equal")
+        ax.set_title(f"snapshot {k}: |y| < {SIDE_HALF_WIDTH_M} m", fontsize=9)
+        ax.set_ylabel("z (m)")
+    axes[-1, 0].set_xlabel("x (m), along the drift")
+    fig.colorbar(sc, ax=axes[:, 0].tolist(), label="bonds lost per sphere", shrink=0.6)
+    fig.savefig(out, bbox_inches="tight")
+    print(f"break_locations: wrote {out}")
 
 
 if __name__ == "__main__":

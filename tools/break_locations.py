@@ -36,11 +36,16 @@ from plot_snapshot_breaks import read_vtu
 SIDE_HALF_WIDTH_M = 0.4  # the side view's slice either side of y = 0
 
 
+def cone_top(r_bottom, z_bottom, angle_deg, r_leg):
+    """The height where the cone meets the leg (m)."""
+    return z_bottom + (r_bottom - r_leg) * np.tan(np.radians(angle_deg))
+
+
 def distance_to_structure(p, r_bottom, z_bottom, angle_deg, r_leg):
     """Normal distance of points p (n, 3) from the cone-and-leg surface (m)."""
     a = np.radians(angle_deg)
     rho, z = np.hypot(p[:, 0], p[:, 1]), p[:, 2]
-    z_top = z_bottom + (r_bottom - r_leg) * np.tan(a)
+    z_top = cone_top(r_bottom, z_bottom, angle_deg, r_leg)
     r_cone = np.clip(r_bottom - (z - z_bottom) / np.tan(a), r_leg, r_bottom)
     return np.where(z < z_top, (rho - r_cone) * np.sin(a), rho - r_leg)
 
@@ -53,6 +58,7 @@ def main():
     frame = option("--frame", None, int)
     cone = option("--cone", [2.0, 14.5, 60.0, 0.85], lambda v: [float(c) for c in v.split(",")])
     level = option("--level", 15.5)
+    side = option("--side", None, lambda v: [int(k) for k in v.split(",")])
     if len(cone) != 4:
         sys.exit("break_locations: --cone takes R_BOTTOM,Z_BOTTOM,ANGLE,R_LEG")
     path = os.path.join(run, "checkpoint.h5")
@@ -76,7 +82,6 @@ def main():
     for name, c in zip(names, counts):
         print(f"  {name:>10}: {100.0 * c / len(d):5.1f}%")
     print(f"  more than 0.2 m above the level: {100.0 * np.mean(position[:, 2] > level + 0.2):.1f}%")
-    side = option("--side", None, lambda v: [int(k) for k in v.split(",")])
     if side is not None:
         draw_side_view(run, side, cone, level, option("--out", os.path.join(run, "side_view.png"), str))
     if frame is not None:
@@ -92,7 +97,7 @@ def draw_side_view(run, frames, cone, level, out):
     """Side views (x, z) of the centre slice of the given snapshots."""
     from plot_common import plt
     r_bottom, z_bottom, angle_deg, r_leg = cone
-    z_top = z_bottom + (r_bottom - r_leg) * np.tan(np.radians(angle_deg))
+    z_top = cone_top(*cone)
     first = read_vtu(os.path.join(run, "particles_00000.vtu"))["intact_bonds"]
     fig, axes = plt.subplots(len(frames), 1, figsize=(9.0, 2.6 * len(frames)), dpi=80, squeeze=False)
     for ax, k in zip(axes[:, 0], frames):

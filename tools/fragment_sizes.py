@@ -62,6 +62,13 @@ def plan_area_per_sphere(x0, cell):
     return occupied * cell * cell / len(x0)
 
 
+def median_by_share(lengths, weights):
+    """The length below which half the weight (spheres) lies."""
+    order = np.argsort(lengths, kind="stable")
+    cumulative = np.cumsum(weights[order]) / weights.sum()
+    return lengths[order][np.searchsorted(cumulative, 0.5)]
+
+
 def main():
     if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)
@@ -104,20 +111,16 @@ def main():
         share = counts[inside].sum() / max(off, 1)
         print(f"  {lo:4.2f} .. {label_hi}   {n_pieces:6d}   {100 * share:5.1f}%")
     if off > 0:
-        order = np.argsort(length_of)
-        cumulative = np.cumsum(counts[order]) / counts.sum()
-        median = length_of[order][np.searchsorted(cumulative, 0.5)]
+        median = median_by_share(length_of, counts)
         print(f"  median length by share: {median:.2f} m (the field's breaking length 1.04 m)")
         floe_part = length_of >= SPLIT_M
         if floe_part.any() and not floe_part.all():
-            rest = order[~floe_part[order]]
-            cumulative = np.cumsum(counts[rest]) / counts[rest].sum()
-            median = length_of[rest][np.searchsorted(cumulative, 0.5)]
+            median = median_by_share(length_of[~floe_part], counts[~floe_part])
             print(f"  without the {int(floe_part.sum())} piece(s) of {SPLIT_M:g} m or more "
                   f"(parts of the sheet split off by long cracks): {median:.2f} m")
-    for k in pieces[:5]:
+    for k, length in zip(pieces[:5], lengths):
         member = x0[label == k]
-        print(f"  piece of {size[k]} spheres: {np.sqrt(size[k] * area):.2f} m; as built "
+        print(f"  piece of {size[k]} spheres: {length:.2f} m; as built "
               f"x {member[:, 0].min():.2f} .. {member[:, 0].max():.2f} m, "
               f"y {member[:, 1].min():.2f} .. {member[:, 1].max():.2f} m")
 

@@ -28,6 +28,20 @@ namespace floe::contact
     , skin_(skin)
   {}
 
+  double SurfaceContact::elastic_energy_of(std::size_t i, double radius,
+                                           const particles::DesContactLaw &law) const
+  {
+    if (i >= n_contacts_of_.size())
+      return 0.0;
+    double e = 0.0;
+    for (int k = 0; k < n_contacts_of_[i]; ++k)
+      e += 0.5 * law.normal_stiffness(radius) * contacts_[i][k].overlap * contacts_[i][k].overlap;
+    for (const History &h : history_[i])
+      if (h.used)
+        e += 0.5 * law.tangential_stiffness(radius) * h.xi.squaredNorm();
+    return e;
+  }
+
   bool SurfaceContact::needs_rebuild(double r_max) const
   {
     if (built_position_.size() != surface_.n_nodes() || r_max > built_r_max_)

@@ -52,6 +52,13 @@ namespace floe::contact
     /// compute(), for ParaView (computed on call: output times only).
     std::vector<double> triangle_pressure() const;
     std::size_t n_contacts() const { return n_contacts_; }
+    /// Spring energy of particle i's contacts with the surface in the last
+    /// compute(): 1/2 k_n delta^2 of each plus 1/2 k_t |xi|^2 of each
+    /// tangential spring, the sphere's radius its effective radius as in
+    /// compute() (the law's elastic energy; simulation/rubble_clearing.h
+    /// books it when the particle is taken out of the run).
+    double elastic_energy_of(std::size_t i, double radius,
+                             const particles::DesContactLaw &law) const;
     /// Deepest overlap of the last compute() (m) and the particle that has it.
     double      max_overlap() const { return max_overlap_; }
     std::size_t deepest_particle() const { return deepest_; }

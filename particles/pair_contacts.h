@@ -39,6 +39,16 @@ namespace floe::particles
     void compute(ParticleStorage &p, const BondList &bonds, const Law &law,
                  double dt, ContactEnergy *energy);
 
+    /// Spring energy of the touching pairs whose two particles carry
+    /// different labels, one of them non-zero: the contacts broken when the
+    /// labelled pieces are moved apart (simulation/rubble_clearing.h). Each
+    /// pair's 1/2 k_n delta^2 at the present positions plus its tangential
+    /// spring's 1/2 k_t |xi|^2 (DesContactLaw::evaluate's elastic energy,
+    /// whose spring force is -k_t xi after its Coulomb limit).
+    template <class Law>
+    double elastic_energy_between(const ParticleStorage &p, const Law &law,
+                                  const std::vector<std::size_t> &label) const;
+
     std::size_t n_candidates() const { return neighbor_.size(); }
     /// Pairs in contact during the last compute().
     std::size_t n_touching() const { return n_touching_; }
@@ -169,5 +179,27 @@ namespace floe::particles
         energy->elastic    = e_el;
         energy->dissipated = e_diss;
       }
+  }
+
+  template <class Law>
+  double PairContacts::elastic_energy_between(const ParticleStorage &p, const Law &law,
+                                              const std::vector<std::size_t> &label) const
+  {
+    double e = 0.0;
+    const std::size_t n = std::min(label.size(), row_start_.size() - 1);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
+        {
+          const std::uint32_t j = neighbor_[k];
+          const std::size_t   lj = j < label.size() ? label[j] : 0;
+          if (!active_[k] || label[i] == lj)
+            continue;
+          const double r_eff = effective_radius(p.radius[i], p.radius[j]);
+          const double delta = std::max(0.0, p.radius[i] + p.radius[j] -
+                                                 (p.position[j] - p.position[i]).norm());
+          e += 0.5 * law.normal_stiffness(r_eff) * delta * delta +
+               0.5 * law.tangential_stiffness(r_eff) * xi_[k].squaredNorm();
+        }
+    return e;
   }
 } // namespace floe::particles

@@ -6,6 +6,7 @@ add_library(floe_simulation
   lab_analysis.cc
   ice_packing.cc
   virtual_lab.cc
+  rubble_clearing.cc
   simulation.cc
   checkpoint.cc)
 target_include_directories(floe_simulation PUBLIC ${PROJECT_SOURCE_DIR})

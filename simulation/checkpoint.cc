@@ -325,6 +325,11 @@ namespace floe::simulation
     w.put("simulation/water_drag", water_drag_);
     if (plate_)
       plate_->save(w, "plate_added_mass/");
+    if (clearing_)
+      {
+        clearing_->save(w, "clearing");
+        w.put("simulation/cleared_energy", cleared_energy_);
+      }
     w.put("simulation/initial_energy", initial_energy_);
     w.put("simulation/next_series", next_series_);
     w.put("simulation/next_snapshot", next_snapshot_);
@@ -449,6 +454,11 @@ namespace floe::simulation
                            "floe kept the water's added-mass grid in it, so it can only continue "
                            "to the Time/End time that wrote it");
         plate_->restore(r, "plate_added_mass/");
+      }
+    if (clearing_)
+      {
+        clearing_->restore(r, "clearing");
+        cleared_energy_ = r.get_double("simulation/cleared_energy");
       }
     initial_energy_ = r.get_double("simulation/initial_energy");
     next_series_    = r.get_double("simulation/next_series");

@@ -344,6 +344,27 @@ namespace floe::simulation
                       "drift as its mean horizontal velocity: level ice as unbounded across "
                       "the drift as along it, whose far field keeps a radial crack from "
                       "opening the sheet into halves that move apart.");
+    prm.declare_entry("Rubble clearing", "none", Selection("none|near structure"),
+                      "Test = none, a diagnostic and not a model of the ice (docs/validation.md, "
+                      "\"Clearing the rubble\"). near structure: every Clearing interval, each "
+                      "piece of broken ice (spheres joined by intact bonds) of fewer than "
+                      "Clearing piece size spheres that has a sphere within Clearing reach of a "
+                      "contact surface of the structure is taken out of the run, as the field's "
+                      "ice channel carries the broken ice around a structure: it is moved "
+                      "rigidly to a lot beside the sheet and downstream of the structure (along "
+                      "the horizontal part of Pusher velocity; +x without one) and held still "
+                      "there, and rubble_cleared.csv lists what each search took. "
+                      "The sheet and larger floes stay. none: the broken ice stays where it "
+                      "is (every run before 2026-12-24).");
+    prm.declare_entry("Clearing piece size", "50", Integer(2),
+                      "Rubble clearing: a piece of fewer spheres than this is rubble.");
+    prm.declare_entry("Clearing reach", "2", Double(0),
+                      "Rubble clearing: a piece is cleared when the surface of one of its "
+                      "spheres lies within this distance (m) of a contact surface of the "
+                      "structure.");
+    prm.declare_entry("Clearing interval", "0.05", Double(0),
+                      "Rubble clearing: the simulated time (s) between two searches for "
+                      "rubble.");
     prm.declare_entry("Speed", "0.01", Double(0),
                       "Speed of the moving plate, indenter or grip (m/s); paper: 10 mm/s.");
     prm.declare_entry("Maximum displacement", "0.01", Double(0),
@@ -594,6 +615,10 @@ namespace floe::simulation
       {"Water", "Added mass solver", "dense"},
       {"Specimen", "Cusp", "0, 0, 0"},
       {"Specimen", "Cusp spacing", "0"},
+      {"Loading", "Rubble clearing", "none"},
+      {"Loading", "Clearing piece size", "50"},
+      {"Loading", "Clearing reach", "2"},
+      {"Loading", "Clearing interval", "0.05"},
     };
 
     /// ShortPRM text of a section's lines "set <name> = <value>": deal.II
@@ -802,6 +827,10 @@ namespace floe::simulation
     c.indenter_radius  = prm.get_double("Indenter radius");
     c.tension_axis     = prm.get("Tension axis") == "x" ? 0 : prm.get("Tension axis") == "y" ? 1 : 2;
     c.grip_depth       = prm.get_double("Grip depth");
+    c.clearing.on         = prm.get("Rubble clearing") == "near structure";
+    c.clearing.piece_size = std::size_t(prm.get_integer("Clearing piece size"));
+    c.clearing.reach      = prm.get_double("Clearing reach");
+    c.clearing.interval   = prm.get_double("Clearing interval");
     prm.leave_subsection();
 
     prm.enter_subsection("SPH");
@@ -902,6 +931,16 @@ namespace floe::simulation
     if (driven && c.driver == "pusher")
       require(c.has("walls"), c, "Scene/Effects",
               "Driver = pusher is a wall: add 'walls' to Effects, or set Loading/Driver = band");
+    if (c.clearing.on)
+      {
+        const std::string entry = "Loading/Rubble clearing";
+        require(!c.is_lab(), c, entry, "rubble clearing is for a free scene (Scene/Test = none)");
+        require(c.has("structure") && c.has("bonds"), c, entry,
+                "it clears broken pieces of bonded ice near the structure: add 'bonds' and "
+                "'structure' to Scene/Effects, or set it to none");
+      }
+    require(c.clearing.reach > 0, c, "Loading/Clearing reach", "must be positive (m)");
+    require(c.clearing.interval > 0, c, "Loading/Clearing interval", "must be positive (s)");
     if (c.has("sph"))
       require(c.sph_density > 0, c, "Particles/SPH density",
               "the effect 'sph' gives every DS particle an SPH part of this density: set "

@@ -10,6 +10,7 @@
 #include "particles/des_contact_law.h"
 #include "particles/hydrostatic_water.h"
 #include "particles/sph.h"
+#include "simulation/rubble_clearing.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -74,6 +75,9 @@ namespace floe::simulation
     std::string driver      = "pusher"; ///< Test = none: pusher | band
     double band_depth       = 0.0;      ///< driver band: depth from the far edge (m)
     std::string band_edges  = "far";    ///< driver band: far | far and sides
+    /// Test = none: the diagnostic that takes small broken pieces near the
+    /// structure out of the run (simulation/rubble_clearing.h).
+    RubbleClearingParameters clearing;
     bool   float_ice = false;      ///< start the block at its floating equilibrium
     std::string row_direction = "x"; ///< Test = none: HCP rows along x | y
     std::string lattice = "hcp";     ///< hcp | hcp grains (Test = none) | random

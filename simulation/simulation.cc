@@ -45,6 +45,60 @@ namespace floe::simulation
     // count; the particles keep the one asked for.
     omp_set_num_threads(threads);
     choose_time_step();
+    if (par_.clearing.on)
+      {
+        // The lot lies downstream along the drift (+x for a sheet not driven).
+        Vec3 drift(par_.pusher_velocity[0], par_.pusher_velocity[1], 0.0);
+        if (drift.norm() == 0.0)
+          drift = Vec3::UnitX();
+        clearing_ = std::make_unique<RubbleClearing>(par_.clearing, drift, particles_, n_ice_,
+                                                     contact_surfaces());
+      }
+  }
+
+  std::vector<const contact::TriangleSurface *> Simulation::contact_surfaces() const
+  {
+    std::vector<const contact::TriangleSurface *> s;
+    for (const auto &c : couplings_)
+      s.push_back(&c->triangles());
+    return s;
+  }
+
+  void Simulation::clear_rubble()
+  {
+    if (!clearing_ || !clearing_->due(time_))
+      return;
+    dealii::TimerOutput::Scope s(out_->timers, "clearing");
+    const std::vector<std::size_t> &rubble =
+      clearing_->find_rubble(particles_, bonds_, n_ice_, contact_surfaces(), time_);
+    if (rubble.empty())
+      return;
+    // What leaves the ledger with the pieces: their kinetic energy; in
+    // hydrostatic water their buoyancy potential (energy() books it for
+    // free nodes only); the springs of their contacts with the rest of the
+    // ice, with each other and with the structure, which the move breaks
+    // (to within the step's own change of them). Their gravity and bond
+    // energies, and the contacts within a piece, stay: a piece moves
+    // horizontally and rigidly.
+    if (par_.has("contact") && dem_pairs_)
+      cleared_energy_ +=
+        contacts_.elastic_energy_between(particles_, particle_law_, clearing_->piece_labels());
+    for (const std::size_t i : rubble)
+      {
+        const Vec3 &v = particles_.velocity[i], &w = particles_.angular_velocity[i];
+        cleared_energy_ += 0.5 * particles_.mass(i) * v.squaredNorm() +
+                           0.5 * particles_.inertia(i) * w.squaredNorm();
+        if (hydrostatic_ && particles_.radius[i] > 0.0 && particles_.inv_mass[i] > 0.0)
+          cleared_energy_ += hydrostatic_->potential(particles_.radius[i],
+                                                     particles_.position[i].z(), gravity_.norm());
+        for (const auto &c : couplings_)
+          cleared_energy_ += c->contact().elastic_energy_of(i, particles_.radius[i], wall_law_);
+      }
+    clearing_->park_rubble(particles_, time_);
+    // The parked pieces jumped: the contact lists start again from here.
+    if (dem_pairs_)
+      rebuild_neighbors();
+    clearing_->write_csv(par_.output_directory + "/rubble_cleared.csv");
   }
 
   void Simulation::build_scene()
@@ -444,6 +498,11 @@ namespace floe::simulation
       << " s; single-spring sqrt(m/k) " << report_.critical.single_spring << " s)"
       << "\n  time step: " << report_.time_step << " s (limited by "
       << report_.time_step_limited_by << ")";
+    if (clearing_)
+      o << "\n  rubble clearing (a diagnostic, Loading/Rubble clearing): pieces of fewer than "
+        << par_.clearing.piece_size << " spheres within " << par_.clearing.reach
+        << " m of the structure leave the run every " << par_.clearing.interval
+        << " s (rubble_cleared.csv)";
     if (sph_on_)
       o << "\n  SPH: " << report_.n_sph_ds << " DS parts, " << report_.n_water
         << " water, " << report_.n_boundary << " boundary particles; h = "
@@ -673,6 +732,7 @@ namespace floe::simulation
           e.buoyancy += hydrostatic_->potential(particles_.radius[i], x.z(), gravity_.norm());
       }
     e.water_drag = water_drag_;
+    e.cleared    = cleared_energy_;
     if (plate_)
       e.water_inertia = plate_->energy_taken();
     if (sph_on_)
@@ -792,6 +852,8 @@ namespace floe::simulation
             row.insert(row.end(), {u[0], u[1], u[2]});
           }
       }
+    if (clearing_)
+      row.insert(row.end(), {double(clearing_->n_cleared_spheres()), e.cleared});
     out_->series.append(row);
     out_->series.append_breaks(bonds_.events(), events_written_);
     events_written_ = bonds_.events().size();
@@ -864,8 +926,10 @@ namespace floe::simulation
     else
       s << "load " << std::setprecision(2) << (load_.empty() ? 0.0 : load_.back()) / 1e3
         << " kN (peak " << peak_load_ / 1e3 << ")";
-    s << ", broken bonds " << (bonds_.n_bonds() - bonds_.n_intact())
-      << (par_.is_lab() ? ", displacement " : ", time ") << std::setprecision(1) << 100 * frac
+    s << ", broken bonds " << (bonds_.n_bonds() - bonds_.n_intact());
+    if (clearing_)
+      s << ", cleared spheres " << clearing_->n_cleared_spheres();
+    s << (par_.is_lab() ? ", displacement " : ", time ") << std::setprecision(1) << 100 * frac
       << "% of max, ETA <= "
       << std::setprecision(0) << eta << " s";
     info_ << s.str() << std::endl;
@@ -1031,6 +1095,13 @@ namespace floe::simulation
               units.push_back("m");
             }
       }
+    if (clearing_)
+      {
+        columns.insert(columns.end(), {"cleared_spheres", "cleared_energy"});
+        units.insert(units.end(), {"-", "J"});
+        // Rewritten whole: after a restart it holds the checkpoint's log.
+        clearing_->write_csv(par_.output_directory + "/rubble_cleared.csv");
+      }
     if (restart_)
       resume_output(columns); // series.h5, ice_load.csv, .pvd from the checkpoint on
     else
@@ -1054,6 +1125,7 @@ namespace floe::simulation
     while (!finished())
       {
         step();
+        clear_rubble();
         record(false);
         if (par_.snapshot_interval > 0 && time_ + 0.5 * dt_ >= next_snapshot_)
           {

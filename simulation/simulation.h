@@ -18,6 +18,7 @@
 #include "particles/sph.h"
 #include "particles/state_archive.h"
 #include "simulation/parameters.h"
+#include "simulation/rubble_clearing.h"
 #include "simulation/virtual_lab.h"
 
 #include <iosfwd>
@@ -47,6 +48,9 @@ namespace floe::simulation
     /// Plate added mass: the energy the water's inertia has taken from the
     /// ice (its kinetic energy; particles/plate_added_mass.h).
     double water_inertia = 0;
+    /// Rubble clearing: the kinetic energy and buoyancy potential of the
+    /// pieces taken out of the run (simulation/rubble_clearing.h).
+    double cleared = 0;
     /// SPH: the nodes' compression energy sum m e(rho) (particles/sph.h);
     /// the artificial viscosity's and stress's work is in `dissipated`.
     double sph_internal = 0;
@@ -61,7 +65,7 @@ namespace floe::simulation
     double imbalance(double initial) const
     {
       return total() + dissipated + released_by_breaks + water_drag + water_inertia +
-             structure_damped - initial - wall_work;
+             structure_damped + cleared - initial - wall_work;
     }
   };
 
@@ -146,6 +150,11 @@ namespace floe::simulation
     void adapt_sph_time_step(); ///< Time/Adaptive SPH step, between structure steps
     void rebuild_neighbors();
     void step();
+    /// Loading/Rubble clearing: when a search is due, take the rubble near
+    /// the structure out of the run (simulation/rubble_clearing.h).
+    void clear_rubble();
+    /// The contact surfaces of the structure, for the clearing's distances.
+    std::vector<const contact::TriangleSurface *> contact_surfaces() const;
     void record(bool force);
     void write_snapshot();
     /// /results/structure_front in series.h5: the contact surfaces' foremost
@@ -202,6 +211,8 @@ namespace floe::simulation
     std::size_t step_ = 0;
     double      dissipated_ = 0.0, contact_energy_ = 0.0, wall_energy_ = 0.0;
     double      water_drag_ = 0.0; ///< energy taken by the hydrostatic drag (J)
+    std::unique_ptr<RubbleClearing> clearing_; ///< Loading/Rubble clearing, or null
+    double      cleared_energy_ = 0.0; ///< what the clearing took out (J)
     double      initial_energy_ = 0.0;
     // Velocities before the last kick, kept on recorded steps only.
     std::vector<particles::Vec3> velocity_before_, spin_before_;

@@ -143,6 +143,8 @@ add_dependencies(floe_ramp_period_tests floe)
 # Particles coupled to the structure (contact/surface_coupling.h).
 floe_structure_test(floe_coupling_tests integration 600 integration/coupling_test.cc)
 target_link_libraries(floe_coupling_tests floe_simulation floe_contact floe_analysis)
+floe_structure_test(floe_rubble_clearing_tests integration 300 integration/rubble_clearing_test.cc)
+target_link_libraries(floe_rubble_clearing_tests floe_simulation floe_contact floe_analysis)
 # The ice sheet against the cone at 5 x the ice speed (stability suite).
 floe_structure_test(floe_stability_impact_tests stability 600 stability/sheet_impact_test.cc)
 target_link_libraries(floe_stability_impact_tests floe_simulation floe_analysis floe_calibration)

@@ -72,6 +72,10 @@ namespace
     {"driver band without its depth", "jz20-2-cone", "Loading/Driver", "band", "Loading/Band depth"},
     {"pusher without walls", "jz20-2-cone", "Scene/Effects",
      "bonds, contact, gravity, hydrostatic water, structure"},
+    {"rubble clearing in a lab test", "lab-uniaxial", "Loading/Rubble clearing", "near structure"},
+    {"rubble clearing without a structure", "floating-block", "Loading/Rubble clearing",
+     "near structure"},
+    {"zero clearing reach", "block-on-cantilever", "Loading/Clearing reach", "0"},
     // Written by the test below: a checkpoint cut to half its length.
     {"truncated checkpoint", "lab-uniaxial", "Checkpoint/File", "truncated-checkpoint.h5", nullptr, true},
   };

@@ -298,6 +298,23 @@ TEST(Restart, KilledCoupledRunRestartedIsBitIdentical)
                    "particles_00009.vtu", "restart-coupled");
 }
 
+// Rubble clearing (Loading/Rubble clearing): the block with bonds weak
+// enough to shatter on the beam at 32 ms, its pieces of fewer than 10
+// spheres cleared by the search of 35 ms; checkpoints every 12.5 ms, killed
+// after the snapshot of 45 ms and restarted from the checkpoint of 37.5 ms:
+// the cleared flags, the parked pieces' infinite mass, the lot's cursor,
+// the next search and the clearing log (rubble_cleared.csv) restored.
+TEST(Restart, KilledRubbleClearingRunRestartedIsBitIdentical)
+{
+  kill_and_restart(source_dir + "/cases/block-on-cantilever/case.prm",
+                   {"Time/End time=0.055", "Output/Series interval=1e-5",
+                    "Output/Snapshot interval=0.005", "Checkpoint/Interval=0.0125",
+                    "Bonds/Normal strength=2e3", "Bonds/Shear strength=2e3",
+                    "Loading/Rubble clearing=near structure", "Loading/Clearing piece size=10",
+                    "Loading/Clearing interval=0.005"},
+                   "particles_00009.vtu", "restart-clearing");
+}
+
 // SPH water (the dam break, shortened to 0.06 s; 800 water and 10,680
 // boundary particles): densities and the SPH neighbour list restored.
 // Killed after the snapshot of 0.03 s, restarted from the checkpoint of
@@ -566,6 +583,11 @@ TEST(Restart, AnOlderFloesFingerprintHoldsWhileEntriesAddedSinceRepeatItsMotion)
             "1c366687a163e1e8");
   EXPECT_NE(hash({{"Specimen/Cusp", "0.5, 0.2, 90"}}), "1c366687a163e1e8")
     << "a cusp cuts the block, so it is in the fingerprint";
+  EXPECT_EQ(hash({{"Loading/Rubble clearing", "none"}, {"Loading/Clearing piece size", "50"},
+                  {"Loading/Clearing reach", "2.0"}, {"Loading/Clearing interval", "0.05"}}),
+            "1c366687a163e1e8");
+  EXPECT_NE(hash({{"Loading/Clearing reach", "1"}}), "1c366687a163e1e8")
+    << "the clearing's settings are in the fingerprint once they differ from their defaults";
 }
 
 // The temporary file + rename sequence: a second write keeps the first as

@@ -3,8 +3,9 @@
 history along the drift with its peaks, the measured maximum and period
 drawn on it, and its amplitude spectrum; from <dir>/series.h5 and the
 analysis floe wrote beside it (<dir>/ice_load_analysis.json,
-<dir>/ice_load_spectrum.csv; `floe analyse CASE` rewrites them).
-Writes <dir>/ice_load.png and <dir>/ice_load_spectrum.png.
+<dir>/ice_load_spectrum.csv; `floe analyse CASE` rewrites them). With
+Loading/Rubble clearing the mass cleared so far (<dir>/rubble_cleared.csv)
+is drawn on a right axis. Writes <dir>/ice_load.png and <dir>/ice_load_spectrum.png.
 Usage: plot_ice_load.py OUTPUT_DIR [--title T]"""
 import csv
 import json
@@ -31,6 +32,26 @@ def load_history(d, analysis):
     drift = [float(x) for x in analysis.get("drift", [1.0, 0.0, 0.0])]
     along = (fx * drift[0] + fy * drift[1] + fz * drift[2]) / 1e3
     return t, along, fz / 1e3, groups
+
+
+def plot_cleared_mass(d, ax):
+    """With Loading/Rubble clearing: the mass cleared so far (rubble_cleared.csv), on a right axis."""
+    path = os.path.join(d, "rubble_cleared.csv")
+    if not os.path.exists(path):
+        return
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return
+    t, mass, total = [0.0], [0.0], 0.0
+    for r in rows:
+        total += float(r["mass_kg"])
+        t += [float(r["time_s"])] * 2
+        mass += [mass[-1], total / 1e3]
+    right = ax.twinx()
+    right.plot(t, mass, color="tab:blue", lw=1.0, alpha=0.7)
+    right.set_ylabel("rubble cleared (t)", color="tab:blue")
+    right.tick_params(axis="y", colors="tab:blue")
 
 
 def main():
@@ -81,6 +102,7 @@ def main():
     if a.get("iso") == "vertical":
         ax.axhline(a["iso_crushing_N"] / 1e3, color="tab:purple", lw=0.8, ls="-.",
                    label=f"ISO 19906 crushing {a['iso_crushing_N'] / 1e3:.0f} kN")
+    plot_cleared_mass(d, ax)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("ice load (kN)")
     periods = (f"period {a['period_peaks_s']:.2f} s (peaks), {a['period_spectrum_s']:.2f} s (spectrum)"

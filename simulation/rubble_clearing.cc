@@ -33,20 +33,19 @@ namespace floe::simulation
     // nor the next rubble meets a parked piece.
     double ice_front = -std::numeric_limits<double>::max(), ice_side = ice_front;
     double ice_back  = std::numeric_limits<double>::max();
-    double r_max     = 0.0;
     for (std::size_t i = 0; i < n_ice; ++i)
       {
         const double r = p.radius[i], a = along_.dot(p.position[i]), c = across_.dot(p.position[i]);
         ice_front      = std::max(ice_front, a + r);
         ice_back       = std::min(ice_back, a - r);
         ice_side       = std::max(ice_side, c + r);
-        r_max          = std::max(r_max, r);
+        r_max_         = std::max(r_max_, r);
       }
     double rear = -std::numeric_limits<double>::max();
     for (const contact::TriangleSurface *s : surfaces)
       for (const Vec3 &x : s->position)
         rear = std::max(rear, along_.dot(x));
-    gap_          = std::max(2.0 * r_max, 0.05);
+    gap_          = std::max(2.0 * r_max_, 0.05);
     lot_start_    = std::max(rear, ice_front) + par_.reach + gap_;
     lot_length_   = std::max(ice_front - ice_back, 1.0);
     lot_side_     = ice_side + par_.reach + gap_;
@@ -120,11 +119,8 @@ namespace floe::simulation
     for (const contact::TriangleSurface *s : surfaces)
       for (const Vec3 &x : s->position)
         lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
-    double r_max = 0.0;
-    for (std::size_t i = 0; i < n_ice; ++i)
-      r_max = std::max(r_max, p.radius[i]);
-    lo -= Vec3::Constant(par_.reach + r_max);
-    hi += Vec3::Constant(par_.reach + r_max);
+    lo -= Vec3::Constant(par_.reach + r_max_);
+    hi += Vec3::Constant(par_.reach + r_max_);
 
     std::fill(piece_near_.begin(), piece_near_.begin() + n_ice, 0);
     for (std::size_t i = 0; i < n_ice; ++i)

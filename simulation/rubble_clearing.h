@@ -113,6 +113,7 @@ namespace floe::simulation
     // The parking lot: rows along the drift from lot_start_ (a coordinate
     // along it) over lot_length_, the first row at lot_side_ across it.
     double lot_start_ = 0.0, lot_length_ = 0.0, lot_side_ = 0.0, gap_ = 0.0;
+    double r_max_ = 0.0; ///< the ice's largest radius; spheres keep their radii
     double cursor_along_ = 0.0, row_across_ = 0.0, row_depth_ = 0.0;
     double next_search_  = 0.0;
 

@@ -50,17 +50,23 @@ def distance_to_structure(p, r_bottom, z_bottom, angle_deg, r_leg):
     return np.where(z < z_top, (rho - r_cone) * np.sin(a), rho - r_leg)
 
 
+def cone_option(tool):
+    """The --cone R_BOTTOM,Z_BOTTOM,ANGLE,R_LEG option (JZ20-2's cone by default)."""
+    cone = option("--cone", [2.0, 14.5, 60.0, 0.85], lambda v: [float(c) for c in v.split(",")])
+    if len(cone) != 4:
+        sys.exit(f"{tool}: --cone takes R_BOTTOM,Z_BOTTOM,ANGLE,R_LEG")
+    return cone
+
+
 def main():
     if len(sys.argv) < 2 or sys.argv[1].startswith("-"):
         sys.exit(__doc__)
     run = sys.argv[1]
     after = option("--after", None)
     frame = option("--frame", None, int)
-    cone = option("--cone", [2.0, 14.5, 60.0, 0.85], lambda v: [float(c) for c in v.split(",")])
+    cone = cone_option("break_locations")
     level = option("--level", 15.5)
     side = option("--side", None, lambda v: [int(k) for k in v.split(",")])
-    if len(cone) != 4:
-        sys.exit("break_locations: --cone takes R_BOTTOM,Z_BOTTOM,ANGLE,R_LEG")
     path = os.path.join(run, "checkpoint.h5")
     if not os.path.exists(path):
         sys.exit(f"break_locations: {path} not found; run with Checkpoint/Interval > 0")

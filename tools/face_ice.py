@@ -23,12 +23,10 @@ import debian_python  # noqa: F401  (re-executes under Debian's python3 if neede
 
 import h5py
 import numpy as np
-from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components
 
-from break_locations import distance_to_structure
+from break_locations import cone_option, distance_to_structure
 from command_line import option
-from fragment_sizes import intact_bonds
+from fragment_sizes import intact_bonds, piece_labels
 from plot_snapshot_breaks import read_vtu
 
 
@@ -46,7 +44,7 @@ def main():
     near = option("--near", 0.25)
     axis = option("--axis", 4.0)
     small = option("--small", 50, int)
-    cone = option("--cone", [2.0, 14.5, 60.0, 0.85], lambda v: [float(c) for c in v.split(",")])
+    cone = cone_option("face_ice")
     if frames is None:
         sys.exit("face_ice: give --frames K1,K2,... (snapshot numbers)")
     path = os.path.join(run, "checkpoint.h5")
@@ -75,7 +73,7 @@ def main():
             sys.exit(f"face_ice: {name} and checkpoint.h5 hold different spheres")
         lost = built - snapshot["intact_bonds"]
         i, j = bonds_at[k]
-        _, label = connected_components(coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n)), directed=False)
+        label = piece_labels(i, j, n)
         size = np.bincount(label)
         piece = size[label]
         sheet = label == np.argmax(size)

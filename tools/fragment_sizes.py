@@ -54,6 +54,12 @@ def intact_bonds(checkpoint, time):
     return i[keep], j[keep]
 
 
+def piece_labels(i, j, n):
+    """Each of n spheres' piece: the connected components of the bonds (i, j)."""
+    graph = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
+
+
 def plan_area_per_sphere(x0, cell):
     """The sheet's as-built plan area, rasterised on cells of `cell`, per sphere."""
     ix = np.floor((x0[:, 0] - x0[:, 0].min()) / cell).astype(np.int64)
@@ -88,8 +94,7 @@ def main():
     x0 = read_vtu(os.path.join(run, "particles_00000.vtu"))["points"].astype(float)
     if len(x0) != n:
         sys.exit("fragment_sizes: particles_00000.vtu and checkpoint.h5 hold different spheres")
-    graph = coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n))
-    _, label = connected_components(graph, directed=False)
+    label = piece_labels(i, j, n)
     size = np.bincount(label)
     sheet = np.argmax(size)
     area = plan_area_per_sphere(x0, 2.0 * radius.mean())

@@ -191,7 +191,21 @@ namespace floe::analysis
         amplitude_spectrum(tw, fw, f0, o.max_frequency, std::min<std::size_t>(bins, 20000),
                            a.frequency, a.amplitude);
         const auto peak = std::max_element(a.amplitude.begin(), a.amplitude.end());
-        a.period_from_spectrum = 1.0 / a.frequency[std::size_t(peak - a.amplitude.begin())];
+        const std::size_t top = std::size_t(peak - a.amplitude.begin());
+        a.period_from_spectrum = 1.0 / a.frequency[top];
+        a.spectrum_peak_at_band_edge = top == 0 || top + 1 == a.amplitude.size();
+        const std::vector<double> &A = a.amplitude;
+        double next = 0;
+        for (std::size_t i = 0; i < A.size(); ++i)
+          {
+            const bool above_left = i == 0 || A[i] >= A[i - 1];
+            const bool above_right = i + 1 == A.size() || A[i] >= A[i + 1];
+            // A plateau's bins all pass the test; only its first counts.
+            const bool new_plateau = i == 0 || A[i] != A[i - 1];
+            if (i != top && above_left && above_right && new_plateau && A.size() > 1)
+              next = std::max(next, A[i]);
+          }
+        a.spectrum_peak_ratio = next > 0 ? A[top] / next : 0;
       }
     return a;
   }

@@ -63,6 +63,16 @@ namespace floe::analysis
     /// 1 / frequency of the largest spectral amplitude in the band (s); 0 if
     /// the window is too short for the band.
     double period_from_spectrum = 0;
+    /// How far that period stands out: the largest amplitude over the
+    /// largest other local maximum of the spectrum (an end bin counts when it
+    /// exceeds its neighbour). 1 is a tie, 0 when there is no other maximum.
+    /// A spectrum of a few cycles has several peaks of about the same
+    /// height, and its "dominant" period is then only the tallest of them.
+    double spectrum_peak_ratio = 0;
+    /// Whether the largest amplitude is an end bin of the band. At the low
+    /// end (two cycles in the window) it is a trend or a period the record
+    /// is too short to resolve, not a period found.
+    bool spectrum_peak_at_band_edge = false;
     std::vector<double> frequency, amplitude; ///< one-sided amplitude spectrum (Hz, N)
 
     /// Whether the load has a period to report: at least three peaks, so at

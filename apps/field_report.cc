@@ -30,6 +30,23 @@ namespace floe::apps
       return total;
     }
 
+    /// How far the spectrum's period stands out, and whether it is an end of
+    /// the band (then it is no period found: analysis/ice_load_analysis.h).
+    void print_spectrum_peak(std::ostream &out, const analysis::LoadAnalysis &h)
+    {
+      out << "  spectrum's peak            ";
+      if (h.spectrum_peak_ratio > 0)
+        out << std::setprecision(3) << h.spectrum_peak_ratio << std::setprecision(4)
+            << " x the next local peak";
+      else
+        out << "the only local peak";
+      if (h.spectrum_peak_at_band_edge)
+        out << (h.period_from_spectrum * h.frequency.front() > 0.999
+                  ? "; at the band's low end (two cycles in the record): a trend or a longer period, not a period found"
+                  : "; at the band's high end");
+      out << "\n";
+    }
+
     /// The sheet's failure events and the period they give, beside the
     /// measured period.
     void print_failures(std::ostream &out, const FieldReport &r,
@@ -259,6 +276,7 @@ namespace floe::apps
       {
         row("period from the peaks", h.period_from_peaks, "s", T);
         row("period from the spectrum", h.period_from_spectrum, "s", T);
+        print_spectrum_peak(out, h);
         out << "  period scatter (std/mean) " << 100 * h.period_scatter << "%\n";
       }
     else
@@ -354,6 +372,8 @@ namespace floe::apps
       .add("mean_load_N", h.mean)
       .add("period_peaks_s", h.period_from_peaks)
       .add("period_spectrum_s", h.period_from_spectrum)
+      .add("spectrum_peak_ratio", h.spectrum_peak_ratio)
+      .add_bool("spectrum_peak_at_band_edge", h.spectrum_peak_at_band_edge)
       .add("period_scatter", h.period_scatter)
       .add("smoothing_window_s", c.field.smoothing_window)
       .add("max_downward_N", r.max_downward)

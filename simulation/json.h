@@ -23,6 +23,13 @@ namespace floe::simulation
       items_.emplace_back(key, s.str());
       return *this;
     }
+    /// A named overload would be ambiguous with add(key, double) for integer
+    /// arguments, hence the name.
+    JsonObject &add_bool(const std::string &key, bool v)
+    {
+      items_.emplace_back(key, v ? "true" : "false");
+      return *this;
+    }
     JsonObject &add(const std::string &key, const std::string &v)
     {
       items_.emplace_back(key, quote(v));

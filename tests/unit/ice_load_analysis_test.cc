@@ -172,3 +172,39 @@ TEST(IceLoadAnalysis, RefusesBadInput)
   EXPECT_THROW(analyse_load({0, 1, 2}, {0, 1}), std::invalid_argument);
   EXPECT_THROW(analyse_load({0, 1, 2}, {0, 0, 0}), std::invalid_argument);
 }
+
+TEST(IceLoadAnalysis, SpectrumPeakRatioIsTheAmplitudeRatioOfTwoSines)
+{
+  // 30 kN at 0.5 Hz and 15 kN at 2 Hz over 40 s: both frequencies lie on the
+  // grid (f0 = 2/T = 0.05 Hz, step 1/(4T)) and are whole numbers of cycles,
+  // so the Hann spectrum gives each its amplitude and the ratio is 2; their
+  // main lobes (4/T = 0.1 Hz wide) are 1.5 Hz apart. Tolerance 1%: each
+  // sine's leakage into the other's bin, 40 and more bins of 1/T away, where
+  // Hann's side lobes have fallen below 1e-5 of the main lobe.
+  const auto t = times(1e-2, 40.0);
+  std::vector<double> f;
+  for (double ti : t)
+    f.push_back(5e4 + 3e4 * std::sin(2 * M_PI * 0.5 * ti) + 1.5e4 * std::sin(2 * M_PI * 2.0 * ti));
+  LoadAnalysisOptions o;
+  o.start_time = 0;
+  const LoadAnalysis a = analyse_load(t, f, o);
+  EXPECT_NEAR(a.period_from_spectrum, 2.0, 0.01);
+  EXPECT_NEAR(a.spectrum_peak_ratio, 2.0, 0.02);
+  EXPECT_FALSE(a.spectrum_peak_at_band_edge);
+}
+
+TEST(IceLoadAnalysis, SpectrumPeakAtTheBandsLowEndIsFlagged)
+{
+  // A sine of period 60 s in a 20 s record is mostly a trend: its spectrum
+  // falls from the band's lowest frequency (2/T = 0.1 Hz) on, and the
+  // "period" there is the band's end, 10 s, not the sine's. The flag says so.
+  const auto t = times(1e-2, 20.0);
+  std::vector<double> f;
+  for (double ti : t)
+    f.push_back(5e4 + 3e4 * std::sin(2 * M_PI * ti / 60.0));
+  LoadAnalysisOptions o;
+  o.start_time = 0;
+  const LoadAnalysis a = analyse_load(t, f, o);
+  EXPECT_TRUE(a.spectrum_peak_at_band_edge);
+  EXPECT_NEAR(a.period_from_spectrum, 10.0, 1e-6);
+}

@@ -121,8 +121,11 @@ def main():
     fig, ax = plt.subplots(figsize=(6.4, 4.0), dpi=120)
     ax.plot(fr, am, color="tab:blue", lw=1.0, label="floe (Hann window, from the first contact)")
     if a["period_spectrum_s"] > 0:
+        ratio = a.get("spectrum_peak_ratio", 0)  # runs before 2026-12-24 lack it
+        stands = f", {ratio:.2f} x the next peak" if ratio > 0 else ""
+        edge = ", at the band's end" if a.get("spectrum_peak_at_band_edge") else ""
         ax.axvline(1.0 / a["period_spectrum_s"], color="tab:blue", ls=":",
-                   label=f"floe dominant {1.0 / a['period_spectrum_s']:.3f} Hz")
+                   label=f"floe dominant {1.0 / a['period_spectrum_s']:.3f} Hz{stands}{edge}")
     if T > 0:
         ax.axvline(1.0 / T, color="k", ls="--", label=f"measured {1.0 / T:.3f} Hz ({T:.2f} s)")
     ax.set_xlabel("frequency (Hz)")

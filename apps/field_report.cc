@@ -34,12 +34,12 @@ namespace floe::apps
     /// the band (then it is no period found: analysis/ice_load_analysis.h).
     void print_spectrum_peak(std::ostream &out, const analysis::LoadAnalysis &h)
     {
-      out << "  spectrum's peak            ";
+      out << "  " << std::left << std::setw(26) << "spectrum's peak ratio" << std::right;
       if (h.spectrum_peak_ratio > 0)
-        out << std::setprecision(3) << h.spectrum_peak_ratio << std::setprecision(4)
-            << " x the next local peak";
+        out << std::setw(10) << std::setprecision(3) << h.spectrum_peak_ratio
+            << std::setprecision(4) << "      over the next local peak";
       else
-        out << "the only local peak";
+        out << "   the only local peak";
       if (h.spectrum_peak_at_band_edge)
         out << (h.period_from_spectrum * h.frequency.front() > 0.999
                   ? "; at the band's low end (two cycles in the record): a trend or a longer period, not a period found"

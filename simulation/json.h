@@ -23,8 +23,8 @@ namespace floe::simulation
       items_.emplace_back(key, s.str());
       return *this;
     }
-    /// A named overload would be ambiguous with add(key, double) for integer
-    /// arguments, hence the name.
+    /// Not an overload of add: add(key, bool) beside add(key, double) would
+    /// make every call with an integer value ambiguous.
     JsonObject &add_bool(const std::string &key, bool v)
     {
       items_.emplace_back(key, v ? "true" : "false");

@@ -195,14 +195,14 @@ namespace floe::analysis
         a.period_from_spectrum = 1.0 / a.frequency[top];
         a.spectrum_peak_at_band_edge = top == 0 || top + 1 == a.amplitude.size();
         const std::vector<double> &A = a.amplitude;
+        // The largest other local maximum; an end bin counts when it exceeds
+        // its one neighbour, and of a plateau only its first bin counts.
         double next = 0;
-        for (std::size_t i = 0; i < A.size(); ++i)
+        for (std::size_t i = 0; A.size() > 1 && i < A.size(); ++i)
           {
-            const bool above_left = i == 0 || A[i] >= A[i - 1];
-            const bool above_right = i + 1 == A.size() || A[i] >= A[i + 1];
-            // A plateau's bins all pass the test; only its first counts.
-            const bool new_plateau = i == 0 || A[i] != A[i - 1];
-            if (i != top && above_left && above_right && new_plateau && A.size() > 1)
+            const bool rises_to = i == 0 || A[i] > A[i - 1];
+            const bool falls_after = i + 1 == A.size() || A[i] >= A[i + 1];
+            if (i != top && rises_to && falls_after)
               next = std::max(next, A[i]);
           }
         a.spectrum_peak_ratio = next > 0 ? A[top] / next : 0;

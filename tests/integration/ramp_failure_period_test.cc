@@ -93,13 +93,51 @@ namespace
 {
   const std::string ramp_case = source_dir + "/cases/ramp-tall/case.prm";
 
+  /// FLOE_TEST_RAMP_SET="Section/Entry=value;..." changes the model of every
+  /// run of these tests, the bending test's included, so that a registered
+  /// hypothesis (docs/validation.md) is judged by the same criteria on the
+  /// same placements. Unset: the case as committed.
+  Overrides model_overrides()
+  {
+    Overrides o;
+    const char *env = std::getenv("FLOE_TEST_RAMP_SET");
+    if (!env)
+      return o;
+    std::istringstream list(env);
+    std::string item;
+    while (std::getline(list, item, ';'))
+      {
+        if (item.empty())
+          continue;
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0)
+          {
+            ADD_FAILURE() << "FLOE_TEST_RAMP_SET: '" << item
+                          << "' is not Section/Entry=value (entries separated by ';')";
+            continue;
+          }
+        o.push_back({item.substr(0, eq), item.substr(eq + 1)});
+      }
+    return o;
+  }
+
+  /// The model's overrides, then `o`'s (the test's own entries win).
+  Overrides with_model(Overrides o)
+  {
+    Overrides all = model_overrides();
+    for (const auto &[key, value] : all)
+      std::cout << "[ model     ] " << key << " = " << value << "\n";
+    all.insert(all.end(), o.begin(), o.end());
+    return all;
+  }
+
   /// EI / b of the strip (N m), from a virtual three-point bending test of a
   /// 2.4 m beam of the strip's lattice on supports 2 m apart, loaded slowly
   /// (5 mm/s: the fit of the loading branch has r^2 = 1.000).
   double strip_flexural_rigidity()
   {
     const LabRun r = run_lab(ramp_case,
-                             {{"Scene/Test", "three-point bending"},
+                             with_model({{"Scene/Test", "three-point bending"},
                               {"Scene/Effects", "bonds, contact, walls"},
                               {"Water/Plate added mass", "false"},
                               {"Specimen/Float", "false"},
@@ -110,7 +148,7 @@ namespace
                               {"Loading/Stop fraction", "0.5"},
                               {"Loading/Span", "2.0"},
                               {"Loading/Roller radius", "0.1"},
-                              {"Loading/Indenter radius", "0.1"}},
+                              {"Loading/Indenter radius", "0.1"}}),
                              "ramp-strip-bending");
     EXPECT_GT(r.result.fit_r2, 0.99) << "the bending test's loading branch is not linear";
     const double h = 0.1633; // the Size the test's E_b refers to (eq 19)
@@ -130,10 +168,10 @@ namespace
     std::ostringstream velocity, end;
     velocity << v << ", 0, 0";
     end << end_time;
-    return {{"Loading/Pusher velocity", velocity.str()},
-            {"Time/End time", end.str()},
-            {"Specimen/Position", position},
-            {"Field reference/Failure reach", std::to_string(reach)}};
+    return with_model({{"Loading/Pusher velocity", velocity.str()},
+                       {"Time/End time", end.str()},
+                       {"Specimen/Position", position},
+                       {"Field reference/Failure reach", std::to_string(reach)}});
   }
 
   /// The failures and the load along the drift of a finished run of case `c`.

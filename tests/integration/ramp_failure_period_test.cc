@@ -420,7 +420,11 @@ TEST(RampFailurePeriod, DISABLED_StripBreaksOncePerBreakingLengthAtOneMetrePerSe
 // L_b/v (two thirds: met, at the bound), the median 1.84 s against
 // L_b/v = 2.30 s (-19.8%: met), but the mean power spectrum peaks at 1.10 s
 // (-51.9%): the load is not periodic at L_b/v. The criterion stays as it
-// was registered. Run with --gtest_also_run_disabled_tests.
+// was registered. Run with --gtest_also_run_disabled_tests. With ice-ice
+// friction 0.1 (FLOE_TEST_RAMP_SET="Particles/Friction=0.1", registered
+// 2026-12-24, docs/validation.md "The friction between broken pieces"): 19
+// intervals, 11 within 50% (not met), median 1.87 s (met), spectrum 0.63 s
+// (not met).
 TEST(RampFailurePeriod, DISABLED_FailureStatisticsOverSixPlacementsFollowTheBreakingLength)
 {
   // 1 m/s, 8 s: failures from about 0.9 s every 2.3 s, three intervals a run.

@@ -125,8 +125,11 @@ namespace
   Overrides with_model(Overrides o)
   {
     Overrides all = model_overrides();
-    for (const auto &[key, value] : all)
-      std::cout << "[ model     ] " << key << " = " << value << "\n";
+    static bool printed = false; // once per test binary: the log names the model
+    if (!printed)
+      for (const auto &[key, value] : all)
+        std::cout << "[ model     ] " << key << " = " << value << "\n";
+    printed = true;
     all.insert(all.end(), o.begin(), o.end());
     return all;
   }
@@ -138,17 +141,17 @@ namespace
   {
     const LabRun r = run_lab(ramp_case,
                              with_model({{"Scene/Test", "three-point bending"},
-                              {"Scene/Effects", "bonds, contact, walls"},
-                              {"Water/Plate added mass", "false"},
-                              {"Specimen/Float", "false"},
-                              {"Specimen/Size", "2.4, 0.52, 0.1633"},
-                              {"Specimen/Position", "0, 0, 0"},
-                              {"Loading/Speed", "0.005"},
-                              {"Loading/Maximum displacement", "0.15"},
-                              {"Loading/Stop fraction", "0.5"},
-                              {"Loading/Span", "2.0"},
-                              {"Loading/Roller radius", "0.1"},
-                              {"Loading/Indenter radius", "0.1"}}),
+                                         {"Scene/Effects", "bonds, contact, walls"},
+                                         {"Water/Plate added mass", "false"},
+                                         {"Specimen/Float", "false"},
+                                         {"Specimen/Size", "2.4, 0.52, 0.1633"},
+                                         {"Specimen/Position", "0, 0, 0"},
+                                         {"Loading/Speed", "0.005"},
+                                         {"Loading/Maximum displacement", "0.15"},
+                                         {"Loading/Stop fraction", "0.5"},
+                                         {"Loading/Span", "2.0"},
+                                         {"Loading/Roller radius", "0.1"},
+                                         {"Loading/Indenter radius", "0.1"}}),
                              "ramp-strip-bending");
     EXPECT_GT(r.result.fit_r2, 0.99) << "the bending test's loading branch is not linear";
     const double h = 0.1633; // the Size the test's E_b refers to (eq 19)

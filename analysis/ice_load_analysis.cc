@@ -198,13 +198,14 @@ namespace floe::analysis
         // The largest other local maximum; an end bin counts when it exceeds
         // its one neighbour, and of a plateau only its first bin counts.
         double next = 0;
-        for (std::size_t i = 0; A.size() > 1 && i < A.size(); ++i)
-          {
-            const bool rises_to = i == 0 || A[i] > A[i - 1];
-            const bool falls_after = i + 1 == A.size() || A[i] >= A[i + 1];
-            if (i != top && rises_to && falls_after)
-              next = std::max(next, A[i]);
-          }
+        if (A.size() > 1)
+          for (std::size_t i = 0; i < A.size(); ++i)
+            {
+              const bool rises_to = i == 0 || A[i] > A[i - 1];
+              const bool falls_after = i + 1 == A.size() || A[i] >= A[i + 1];
+              if (i != top && rises_to && falls_after)
+                next = std::max(next, A[i]);
+            }
         a.spectrum_peak_ratio = next > 0 ? A[top] / next : 0;
       }
     return a;
